@@ -1,11 +1,14 @@
-add_library(gfx_model STATIC
-  cli_run.cpp
-  cli_trace.cpp
-  cli_gen.cpp
-)
+# The display architecture, configuration, reports and the gfxsim command line.
+# Sources are globbed so that each unit adds its files without editing this list.
+file(GLOB GFX_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM GFX_MODEL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(gfx_model STATIC ${GFX_MODEL_SOURCES})
 target_include_directories(gfx_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gfx_model PUBLIC gfx_trace gfx_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json
-                      PkgConfig::TomlPP PkgConfig::SystemC PNG::PNG fmt::fmt)
+                      PkgConfig::TomlPP PkgConfig::SystemC PNG::PNG fmt::fmt Threads::Threads)
+if(TARGET gfx_gen)
+  target_link_libraries(gfx_model PUBLIC gfx_gen)
+endif()
 target_compile_options(gfx_model PRIVATE ${GFXSIM_WARNINGS})
 
 add_executable(gfxsim main.cpp)

@@ -91,7 +91,8 @@ struct Call {
   CallId id = CallId::glFlush;
   uint8_t argc = 0;
   Arg args[kMaxArgs];
-  // `data` blocks only: the block's id, element type and raw little-endian bytes.
+  // `data` blocks: the block's id, element type and raw little-endian bytes.
+  // `unmodelled`: a recorded call gfxsim does not model; `data` holds its name.
   uint32_t data_id = 0;
   ElemType data_type = ElemType::U8;
   std::vector<uint8_t> data;
