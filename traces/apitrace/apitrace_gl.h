@@ -1,0 +1,68 @@
+// Turns one apitrace call into gfxsim calls (see apitrace_reader.h for the
+// rules). A GL call of calls.def takes its arguments from apitrace's values
+// in order, arrays flattened, typed by the call's signature letters; client
+// memory that apitrace recorded as a blob becomes a `data` block with a fresh
+// id referenced as @ID+0. Window-system calls are classified for the reader,
+// which owns the window-size logic.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "apitrace_parser.h"
+#include "call.h"
+
+namespace gfx::trace::apitrace {
+
+enum class GlClass : uint8_t {
+  Modelled,     // in calls.def
+  MakeCurrent,  // glXMakeCurrent, eglMakeCurrent, ...
+  Swap,         // glXSwapBuffers, eglSwapBuffers, ...
+  Dropped,      // cannot change the image: queries, context/visual set-up
+  Unmodelled,   // would or might change the image; not in calls.def
+};
+
+// How a call name is treated; decided once per name.
+struct GlRule {
+  GlClass cls = GlClass::Unmodelled;
+  CallId id = CallId::unmodelled;
+  int8_t drawable_arg = -1;  // MakeCurrent: the drawable (-1: none recorded)
+  int8_t context_arg = -1;   // MakeCurrent: the context (null = release)
+};
+GlRule classify_gl_name(std::string_view name);
+
+enum class Outcome : uint8_t {
+  Emitted,            // calls appended to `out`
+  Dropped,
+  NotInTable,         // unmodelled: not in calls.def
+  ArgumentShape,      // unmodelled: the values do not fit calls.def's signature
+  UnresolvedPointer,  // unmodelled: client memory recorded only as an address
+  MakeCurrent,
+  Swap,
+};
+
+class GlMapper {
+ public:
+  // Appends the calls for `raw` (data blocks first) to `out`.
+  Outcome convert(const RawCall& raw, std::vector<Call>& out);
+
+  const GlRule& rule(const RawCall& raw);
+  // MakeCurrent: whether a context is bound, and the drawable's handle.
+  bool binds_context(const RawCall& raw);
+  uint64_t drawable_of(const RawCall& raw);
+
+  uint64_t data_blocks() const { return next_data_id_ - 1; }
+  uint64_t data_bytes() const { return data_bytes_; }
+
+ private:
+  Outcome convert_modelled(const RawCall& raw, CallId id, std::vector<Call>& out);
+
+  std::vector<GlRule> rules_;       // by function signature id
+  std::vector<uint8_t> have_rule_;
+  std::vector<const Value*> leaves_;
+  uint32_t next_data_id_ = 1;
+  uint64_t data_bytes_ = 0;
+};
+
+}  // namespace gfx::trace::apitrace

@@ -1,0 +1,217 @@
+#include "apitrace_reader.h"
+
+#include <algorithm>
+
+#include "apitrace_gl.h"
+#include "apitrace_parser.h"
+
+namespace gfx::trace {
+namespace {
+
+using apitrace::Outcome;
+using apitrace::RawCall;
+
+// glretrace's first size for a drawable it has not seen sized yet.
+constexpr int64_t kDefaultDrawable = 32;
+// Bounds on the calls held back while waiting for a drawable's size.
+constexpr size_t kMaxHeldCalls = 1u << 16;
+constexpr uint64_t kMaxHeldBytes = 64ull << 20;
+// Bound on remembered drawables (each make-current to a new one adds one).
+constexpr size_t kMaxDrawables = 4096;
+
+Call unmodelled_call(const std::string& name, uint64_t pos) {
+  Call c;
+  c.id = CallId::unmodelled;
+  c.data.assign(name.begin(), name.end());
+  c.source_pos = pos;
+  return c;
+}
+
+}  // namespace
+
+bool is_apitrace(const uint8_t* b, size_t n) {
+  if (n < 2 || b[0] != 'a' || b[1] != 't') return false;
+  if (n < 6) return true;  // too short to tell more; the reader will say what is wrong
+  const uint32_t len = static_cast<uint32_t>(b[2]) | (static_cast<uint32_t>(b[3]) << 8) |
+                       (static_cast<uint32_t>(b[4]) << 16) | (static_cast<uint32_t>(b[5]) << 24);
+  return len != 0;
+}
+
+ApitraceReader::ApitraceReader(const std::string& path)
+    : path_(path), parser_(std::make_unique<apitrace::Parser>(path)),
+      mapper_(std::make_unique<apitrace::GlMapper>()) {}
+
+ApitraceReader::~ApitraceReader() = default;
+
+uint64_t ApitraceReader::bytes_consumed() const { return parser_->stream().file_bytes_consumed(); }
+uint64_t ApitraceReader::file_size() const { return parser_->stream().file_size(); }
+uint64_t ApitraceReader::version() const { return parser_->version(); }
+const std::map<std::string, std::string>& ApitraceReader::properties() const { return parser_->properties(); }
+uint64_t ApitraceReader::data_blocks() const { return mapper_->data_blocks(); }
+uint64_t ApitraceReader::data_bytes() const { return mapper_->data_bytes(); }
+
+bool ApitraceReader::next(Call& out) {
+  while (queue_.empty()) {
+    if (error_) {
+      TraceError e = *error_;
+      error_.reset();
+      finished_ = true;
+      throw e;
+    }
+    if (finished_) return false;
+    pump();
+  }
+  out = std::move(queue_.front());
+  queue_.pop_front();
+  return true;
+}
+
+// Reads one apitrace call (or the end, or an error) and queues its calls.
+void ApitraceReader::pump() {
+  const RawCall* raw = nullptr;
+  try {
+    raw = parser_->next();
+  } catch (const TraceError& e) {
+    error_ = e;
+  }
+  if (!raw) {
+    // End or error: what was held back goes out first.
+    if (awaiting_size_) resolve_window();
+    if (!error_) finished_ = true;
+    return;
+  }
+  handle(*raw);
+}
+
+ApitraceReader::PerName& ApitraceReader::per_name(uint32_t sig_id) {
+  if (sig_id >= per_sig_.size()) per_sig_.resize(sig_id + 1);
+  return per_sig_[sig_id];
+}
+
+void ApitraceReader::handle(const RawCall& raw) {
+  PerName& counts = per_name(raw.sig->id);
+  ++counts.calls;
+  ++apitrace_calls_;
+  if (raw.fake) ++fake_calls_;
+  if (raw.incomplete) ++incomplete_calls_;
+
+  converted_.clear();
+  const Outcome outcome = mapper_->convert(raw, converted_);
+  switch (outcome) {
+    case Outcome::Emitted:
+      for (Call& c : converted_) {
+        if (c.id == CallId::glViewport) on_viewport(c);
+        emit(std::move(c));
+      }
+      return;
+    case Outcome::Dropped:
+      ++counts.dropped;
+      ++dropped_calls_;
+      return;
+    case Outcome::MakeCurrent:
+      if (mapper_->binds_context(raw)) {
+        on_make_current(raw);
+      } else {
+        current_drawable_.reset();  // a release changes nothing on screen
+        ++counts.dropped;
+        ++dropped_calls_;
+      }
+      return;
+    case Outcome::Swap: {
+      if (awaiting_size_) resolve_window();
+      Call present = make_call(CallId::present);
+      present.source_pos = raw.offset;
+      emit(std::move(present));
+      return;
+    }
+    case Outcome::ArgumentShape: case Outcome::UnresolvedPointer:
+      ++counts.unconvertible;
+      [[fallthrough]];
+    case Outcome::NotInTable:
+      ++counts.unmodelled;
+      ++unmodelled_calls_;
+      emit(unmodelled_call(raw.sig->name, raw.offset));
+      return;
+  }
+}
+
+void ApitraceReader::emit(Call&& call) {
+  if (!awaiting_size_) {
+    queue_.push_back(std::move(call));
+    return;
+  }
+  hold_bytes_ += sizeof(Call) + call.data.size();
+  hold_.push_back(std::move(call));
+  if (hold_.size() >= kMaxHeldCalls || hold_bytes_ >= kMaxHeldBytes) resolve_window();
+}
+
+void ApitraceReader::on_make_current(const RawCall& raw) {
+  if (awaiting_size_) resolve_window();
+  const uint64_t drawable = mapper_->drawable_of(raw);
+  current_drawable_ = drawable;
+  auto it = drawables_.find(drawable);
+  if (it != drawables_.end()) {
+    if (window_ != it->second) emit_window(it->second);
+    return;
+  }
+  if (drawables_.size() >= kMaxDrawables) drawables_.clear();
+  drawables_[drawable] = Size{kDefaultDrawable, kDefaultDrawable};
+  awaiting_size_ = true;
+  hold_bytes_ = 0;
+}
+
+// glretrace's rule: the drawable grows to cover every non-empty viewport.
+void ApitraceReader::on_viewport(const Call& vp) {
+  if (!current_drawable_) return;
+  const int64_t right = vp[0].as_int() + vp[2].as_int();
+  const int64_t top = vp[1].as_int() + vp[3].as_int();
+  if (vp[2].as_int() <= 0 || vp[3].as_int() <= 0 || right <= 0 || top <= 0) return;
+  Size& s = drawables_[*current_drawable_];
+  const Size grown{std::max(s.w, right), std::max(s.h, top)};
+  s = grown;
+  if (awaiting_size_) {
+    resolve_window();
+  } else if (window_ != grown) {
+    emit_window(grown);
+  }
+}
+
+void ApitraceReader::resolve_window() {
+  awaiting_size_ = false;
+  Size s{kDefaultDrawable, kDefaultDrawable};
+  if (current_drawable_) {
+    auto it = drawables_.find(*current_drawable_);
+    if (it != drawables_.end()) s = it->second;
+  }
+  if (window_ != s) emit_window(s);
+  for (Call& c : hold_) queue_.push_back(std::move(c));
+  hold_.clear();
+  hold_bytes_ = 0;
+}
+
+void ApitraceReader::emit_window(Size s) {
+  window_ = s;
+  const int64_t w = std::min<int64_t>(s.w, INT32_MAX), h = std::min<int64_t>(s.h, INT32_MAX);
+  queue_.push_back(make_call(CallId::window, {static_cast<double>(w), static_cast<double>(h)}));
+}
+
+NameCounts ApitraceReader::collect(uint64_t PerName::*field) const {
+  NameCounts out;
+  for (const auto& sig : parser_->functions()) {
+    if (sig.id >= per_sig_.size()) continue;
+    const uint64_t n = per_sig_[sig.id].*field;
+    if (n) out[sig.name] += n;
+  }
+  return out;
+}
+
+NameCounts ApitraceReader::calls_by_name() const { return collect(&PerName::calls); }
+NameCounts ApitraceReader::dropped_by_name() const { return collect(&PerName::dropped); }
+NameCounts ApitraceReader::unmodelled_by_name() const { return collect(&PerName::unmodelled); }
+NameCounts ApitraceReader::unconvertible_by_name() const { return collect(&PerName::unconvertible); }
+
+std::unique_ptr<TraceReader> open_apitrace(const std::string& path) {
+  return std::make_unique<ApitraceReader>(path);
+}
+
+}  // namespace gfx::trace
