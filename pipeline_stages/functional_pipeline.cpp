@@ -1,0 +1,249 @@
+#include "functional_pipeline.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "common/unorm.h"
+
+namespace gfx {
+namespace {
+
+// Largest index range of one draw for which the post-transform cache is a
+// flat table (4 bytes per index); beyond it every position is shaded.
+constexpr uint32_t kMaxCachedRange = 1u << 24;
+
+PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+  return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+
+WindowVertex colours_only(const ClipVertex& v) {
+  WindowVertex w{};
+  w.front_color = v.front_color;
+  w.back_color = v.back_color;
+  w.texcoord = v.texcoord;
+  return w;
+}
+
+}  // namespace
+
+FunctionalPipeline::FunctionalPipeline(FillConvention fill) { setup_.set_fill_convention(fill); }
+
+void FunctionalPipeline::resize(int width, int height) {
+  color_bytes_.assign(static_cast<size_t>(width) * height * 4, 0);
+  depth_words_.assign(static_cast<size_t>(width) * height, kDepthMax);
+  color_ = {width, height, static_cast<size_t>(width) * 4, color_bytes_.data()};
+  depth_ = {width, height, static_cast<size_t>(width), depth_words_.data()};
+  state_.reset();  // the draw rectangle depends on the surface size
+}
+
+void FunctionalPipeline::bind_state(const std::shared_ptr<const RenderState>& s) {
+  if (s == state_) return;
+  state_ = s;
+  vertex_.prepare(*s);
+  clip_.set_viewport(s->viewport);
+  const ViewportState& vp = s->viewport;
+  PixelRect rect{0, 0, color_.width, color_.height};
+  rect = intersect(rect, {vp.x, vp.y, vp.x + vp.width, vp.y + vp.height});
+  if (s->raster.scissor_enabled) {
+    const RasterState& r = s->raster;
+    rect = intersect(rect, {r.scissor_x, r.scissor_y, r.scissor_x + r.scissor_w, r.scissor_y + r.scissor_h});
+  }
+  draw_rect_ = rect;
+  setup_.set_state(*s, rect);
+  depth_test_.set_state(s->depth);
+  rop_.set_state(s->blend);
+}
+
+void FunctionalPipeline::clear(const ClearCommand& c) {
+  if (!color_.valid()) return;
+  ++cstats_.clears;
+  const RenderState& s = *c.state;
+  PixelRect r{0, 0, color_.width, color_.height};
+  if (s.raster.scissor_enabled)
+    r = intersect(r, {s.raster.scissor_x, s.raster.scissor_y, s.raster.scissor_x + s.raster.scissor_w,
+                      s.raster.scissor_y + s.raster.scissor_h});
+  if (r.empty()) return;
+  const auto& cm = s.blend.color_mask;
+  if ((c.mask & GL_COLOR_BUFFER_BIT) && (cm[0] || cm[1] || cm[2] || cm[3])) {
+    const uint8_t v[4] = {float_to_unorm8(c.color.x), float_to_unorm8(c.color.y),
+                          float_to_unorm8(c.color.z), float_to_unorm8(c.color.w)};
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = r.x0; x < r.x1; ++x) {
+        uint8_t* p = color_.pixel(x, y);
+        for (int i = 0; i < 4; ++i)
+          if (cm[i]) p[i] = v[i];
+      }
+    cstats_.color_pixels += static_cast<uint64_t>(r.x1 - r.x0) * (r.y1 - r.y0);
+  }
+  if ((c.mask & GL_DEPTH_BUFFER_BIT) && s.depth.write_mask) {
+    const uint32_t d = float_to_depth24(static_cast<float>(c.depth));
+    for (int y = r.y0; y < r.y1; ++y)
+      std::fill(depth_.word(r.x0, y), depth_.word(r.x0, y) + (r.x1 - r.x0), d);
+    cstats_.depth_pixels += static_cast<uint64_t>(r.x1 - r.x0) * (r.y1 - r.y0);
+  }
+}
+
+void FunctionalPipeline::shade_vertices(const DrawCommand& d) {
+  const uint32_t n = d.count;
+  slot_of_position_.resize(n);
+  shaded_.clear();
+  if (!d.indices) {
+    shaded_.reserve(n);
+    for (uint32_t p = 0; p < n; ++p) {
+      shaded_.push_back(vertex_.process(fetch_vertex(*d.arrays, d.first + p)));
+      slot_of_position_[p] = p;
+    }
+  } else if (d.max_index - d.min_index < kMaxCachedRange) {
+    slot_of_index_.assign(d.max_index - d.min_index + 1, -1);
+    for (uint32_t p = 0; p < n; ++p) {
+      int32_t& slot = slot_of_index_[d.indices[p] - d.min_index];
+      if (slot < 0) {
+        slot = static_cast<int32_t>(shaded_.size());
+        shaded_.push_back(vertex_.process(fetch_vertex(*d.arrays, d.indices[p])));
+      }
+      slot_of_position_[p] = static_cast<uint32_t>(slot);
+    }
+  } else {
+    shaded_.reserve(n);
+    for (uint32_t p = 0; p < n; ++p) {
+      shaded_.push_back(vertex_.process(fetch_vertex(*d.arrays, d.indices[p])));
+      slot_of_position_[p] = p;
+    }
+  }
+  vstats_.vertices_in += n;
+  vstats_.vertices_shaded += shaded_.size();
+  vstats_.lights_evaluated += static_cast<uint64_t>(shaded_.size()) * vertex_.active_lights();
+}
+
+GLenum FunctionalPipeline::polygon_mode(bool front) const {
+  return front ? state_->raster.polygon_mode_front : state_->raster.polygon_mode_back;
+}
+
+void FunctionalPipeline::draw(const DrawCommand& d) {
+  if (!color_.valid() || d.count == 0) return;
+  bind_state(d.state);
+  ++vstats_.draws;
+  shade_vertices(d);
+  const auto vtx = [&](uint32_t pos) -> const ClipVertex& { return shaded_[slot_of_position_[pos]]; };
+  assemble(d.mode, d.count, [&](const AssembledPrim& p) {
+    switch (p.kind) {
+      case PrimKind::Triangle:
+        ++astats_.triangles;
+        draw_triangle(vtx(p.v[0]), vtx(p.v[1]), vtx(p.v[2]), vtx(p.provoking), p.edge_mask);
+        break;
+      case PrimKind::Line:
+        ++astats_.lines;
+        draw_line(vtx(p.v[0]), vtx(p.v[1]), vtx(p.provoking));
+        break;
+      case PrimKind::Point:
+        ++astats_.points;
+        draw_point(vtx(p.v[0]));
+        break;
+    }
+  });
+}
+
+void FunctionalPipeline::draw_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+                                       const ClipVertex& provoking, uint8_t edge_mask) {
+  const bool fill_only = state_->raster.polygon_mode_front == GL_FILL &&
+                         state_->raster.polygon_mode_back == GL_FILL;
+  ClipPolygon poly;
+  clip_.clip_triangle(a, b, c, poly);
+  if (poly.count < 3) return;
+  const WindowVertex prov = colours_only(provoking);
+  WindowVertex w[ClipPolygon::kMax];
+  for (int i = 0; i < poly.count; ++i) w[i] = clip_.to_window(poly.v[i]);
+  SetupTriangle t;
+  for (int i = 1; i + 1 < poly.count; ++i) {
+    if (!setup_.setup(w[0], w[i], w[i + 1], prov, t)) continue;
+    if (fill_only || polygon_mode(t.front_facing) == GL_FILL) {
+      fill_triangle(t);
+      continue;
+    }
+    // glPolygonMode GL_LINE / GL_POINT: the original polygon's edges or
+    // vertices, when nothing was clipped (clipped outlines are drawn whole).
+    const ClipVertex* v[3] = {&a, &b, &c};
+    const Vec4* flat = state_->raster.shade_model == GL_FLAT ? &t.flat_color : nullptr;
+    for (int e = 0; e < 3; ++e) {
+      if (polygon_mode(t.front_facing) == GL_POINT) {
+        draw_point(*v[e]);
+      } else if (edge_mask & (1u << e)) {
+        ClipVertex oa, ob;
+        if (!clip_.clip_line(*v[e], *v[(e + 1) % 3], oa, ob)) continue;
+        const WindowVertex wa = clip_.to_window(oa), wb = clip_.to_window(ob);
+        line_raster_.line(wa, wb, flat, state_->raster.line_width, draw_rect_, [&](const LineFragment& f) { write_fragment(f); });
+      }
+    }
+    break;  // the outline is drawn once per polygon, not per fan triangle
+  }
+}
+
+void FunctionalPipeline::fill_triangle(const SetupTriangle& t) {
+  raster_.rasterize(t, [&](int x, int y, CoverageMask m) { emit_block(t, x, y, m); });
+}
+
+void FunctionalPipeline::emit_block(const SetupTriangle& t, int x, int y, CoverageMask mask) {
+  FragmentBlock b;
+  b.x = x;
+  b.y = y;
+  b.mask = mask;
+  if (depth_test_.active()) {
+    fragment_.compute_depth(t, b);
+    depth_test_.test(b, depth_);
+    if (b.mask == 0) return;
+  }
+  fragment_.shade(t, b);
+  rop_.write(b, color_);
+}
+
+void FunctionalPipeline::draw_line(const ClipVertex& a, const ClipVertex& b, const ClipVertex& provoking) {
+  ClipVertex oa, ob;
+  if (!clip_.clip_line(a, b, oa, ob)) return;
+  const WindowVertex wa = clip_.to_window(oa), wb = clip_.to_window(ob);
+  const bool flat = state_->raster.shade_model == GL_FLAT;
+  const Vec4 flat_color = provoking.front_color;
+  line_raster_.line(wa, wb, flat ? &flat_color : nullptr, state_->raster.line_width, draw_rect_,
+                    [&](const LineFragment& f) { write_fragment(f); });
+}
+
+void FunctionalPipeline::draw_point(const ClipVertex& a) {
+  if (!clip_.point_visible(a)) return;
+  const WindowVertex w = clip_.to_window(a);
+  line_raster_.point(w, state_->raster.point_size, draw_rect_, [&](const LineFragment& f) { write_fragment(f); });
+}
+
+void FunctionalPipeline::write_fragment(const LineFragment& f) {
+  FragmentBlock b;
+  b.x = f.x;
+  b.y = f.y;
+  b.mask = 1;
+  if (depth_test_.active()) {
+    b.depth[0] = float_to_depth24(f.z);
+    depth_test_.test(b, depth_);
+    if (!b.mask) return;
+  }
+  for (int i = 0; i < 4; ++i) b.rgba[0][i] = float_to_unorm8(f.color[i]);
+  rop_.write(b, color_);
+}
+
+void FunctionalPipeline::present() {
+  if (on_frame_) on_frame_(color_, frames_);
+  ++frames_;
+}
+
+PipelineStats FunctionalPipeline::stats() const {
+  PipelineStats s;
+  s.vertex = vstats_;
+  s.assembly = astats_;
+  s.clip = clip_.stats();
+  s.setup = setup_.stats();
+  s.raster = raster_.stats();
+  s.lines = line_raster_.stats();
+  s.fragment = fragment_.stats();
+  s.depth = depth_test_.stats();
+  s.rop = rop_.stats();
+  s.clear = cstats_;
+  return s;
+}
+
+}  // namespace gfx
