@@ -1,0 +1,173 @@
+// gfx_osmesa_replay: replays a gfxsim trace on Mesa (OSMesa, llvmpipe) and
+// writes every presented frame as DIR/frame_NNNN.png, top scanline first -
+// the reference that gfxsim's frames are compared with. `--bench N` instead
+// replays the in-memory trace N times, each on a fresh context, and prints
+// the time per frame (everything between two presents, ended by glFinish).
+// Exit status: 0 ok, 2 bad input (trace or command line), 1 other failure.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "reference_renderer.h"
+#include "trace_io.h"
+
+namespace {
+
+constexpr int kExitOk = 0, kExitFailure = 1, kExitBadInput = 2;
+
+struct FrameRange {
+  uint64_t first = 0, last = UINT64_MAX;  // inclusive
+  bool contains(uint64_t f) const { return f >= first && f <= last; }
+};
+
+// "A-B" or "A": zero-based frame indices, inclusive.
+std::optional<FrameRange> parse_frames(const std::string& s) {
+  const auto number = [](const std::string& t, uint64_t& out) {
+    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos) return false;
+    out = std::stoull(t);
+    return true;
+  };
+  FrameRange r;
+  const auto dash = s.find('-');
+  if (dash == std::string::npos) {
+    if (!number(s, r.first)) return std::nullopt;
+    r.last = r.first;
+  } else if (!number(s.substr(0, dash), r.first) || !number(s.substr(dash + 1), r.last) || r.last < r.first) {
+    return std::nullopt;
+  }
+  return r;
+}
+
+std::string frame_path(const std::filesystem::path& dir, uint64_t index) {
+  return (dir / fmt::format("frame_{:04d}.png", index)).string();
+}
+
+int replay_to_files(const std::string& trace_path, const std::filesystem::path& out, FrameRange frames,
+                    bool quiet) {
+  auto reader = gfx::trace::open_trace(trace_path);
+  std::filesystem::create_directories(out);
+  gfx::ref::ReferenceRenderer renderer({trace_path, reader->format()});
+  gfx::trace::Call call;
+  uint64_t presented = 0, written = 0;
+  while (presented <= frames.last && reader->next(call)) {
+    if (!renderer.execute(call)) continue;
+    if (frames.contains(presented)) {
+      gfx::write_png(frame_path(out, presented), renderer.frame());
+      ++written;
+    }
+    ++presented;
+  }
+  if (!quiet)
+    std::printf("gfx_osmesa_replay: %llu frame(s) written to %s (%s)\n", (unsigned long long)written,
+                out.string().c_str(), renderer.gl_renderer().c_str());
+  return kExitOk;
+}
+
+std::vector<gfx::trace::Call> read_all(const std::string& trace_path, gfx::trace::TraceFormat& format) {
+  auto reader = gfx::trace::open_trace(trace_path);
+  format = reader->format();
+  std::vector<gfx::trace::Call> calls;
+  gfx::trace::Call call;
+  while (reader->next(call)) calls.push_back(std::move(call));
+  return calls;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+int bench(const std::string& trace_path, int replays) {
+  using Clock = std::chrono::steady_clock;
+  gfx::trace::TraceFormat format{};
+  const auto calls = read_all(trace_path, format);
+  std::vector<double> frame_ms, replay_ms_per_frame;
+  std::string renderer_name;
+  uint64_t frames_per_replay = 0;
+  for (int rep = 0; rep < replays; ++rep) {
+    gfx::ref::ReferenceRenderer renderer({trace_path, format});
+    uint64_t frames = 0;
+    double total = 0;
+    auto last = Clock::now();
+    for (const auto& call : calls) {
+      if (!renderer.execute(call, /*borrow_data=*/true)) continue;
+      const auto now = Clock::now();
+      const double ms = std::chrono::duration<double, std::milli>(now - last).count();
+      frame_ms.push_back(ms);
+      total += ms;
+      ++frames;
+      last = now;
+    }
+    if (frames == 0) {
+      std::fprintf(stderr, "%s: error: the trace presents no frame, nothing to time\n", trace_path.c_str());
+      return kExitBadInput;
+    }
+    frames_per_replay = frames;
+    replay_ms_per_frame.push_back(total / double(frames));
+    if (renderer_name.empty()) renderer_name = renderer.gl_renderer();
+  }
+  const char* threads = std::getenv("LP_NUM_THREADS");
+  std::printf("trace %s\nrenderer %s, LP_NUM_THREADS=%s\n", trace_path.c_str(), renderer_name.c_str(),
+              threads ? threads : "(unset)");
+  std::printf("%8s %14s %16s %13s %13s %17s\n", "replays", "frames/replay", "median ms/frame", "min ms/frame",
+              "max ms/frame", "median frames/s");
+  const double med = median(frame_ms);
+  std::printf("%8d %14llu %16.3f %13.3f %13.3f %17.1f\n", replays, (unsigned long long)frames_per_replay, med,
+              *std::min_element(frame_ms.begin(), frame_ms.end()),
+              *std::max_element(frame_ms.begin(), frame_ms.end()), med > 0 ? 1000.0 / med : 0.0);
+  std::printf("median over replays of (replay time / frames): %.3f ms\n", median(replay_ms_per_frame));
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Replay a gfxsim trace on Mesa llvmpipe (OSMesa) and write the reference frames."};
+  std::string trace_path, out_dir, frames_text;
+  bool quiet = false;
+  int bench_replays = 0;
+  app.add_option("TRACE", trace_path, "trace file (.gtr, .gtrb)")->required();
+  auto* out_opt = app.add_option("--out", out_dir, "write DIR/frame_NNNN.png for every presented frame");
+  auto* frames_opt = app.add_option("--frames", frames_text, "only frames A-B (zero-based, inclusive), or one frame A");
+  app.add_flag("--quiet", quiet, "print nothing on success");
+  auto* bench_opt = app.add_option("--bench", bench_replays, "replay N times in memory and print the time per frame")
+                        ->check(CLI::Range(1, 1000000));
+  bench_opt->excludes(out_opt)->excludes(frames_opt);
+  try {
+    app.parse(argc, argv);
+    if (!*bench_opt && !*out_opt) throw CLI::RequiredError("--out (or --bench N)");
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+  FrameRange frames;
+  if (*frames_opt) {
+    const auto r = parse_frames(frames_text);
+    if (!r) {
+      std::fprintf(stderr, "gfx_osmesa_replay: error: --frames %s: expected A-B or A (zero-based frame numbers, A <= B)\n",
+                   frames_text.c_str());
+      return kExitBadInput;
+    }
+    frames = *r;
+  }
+  try {
+    if (bench_replays > 0) return bench(trace_path, bench_replays);
+    return replay_to_files(trace_path, out_dir, frames, quiet);
+  } catch (const gfx::trace::TraceError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gfx_osmesa_replay: error: %s\n", e.what());
+    return kExitFailure;
+  }
+}

@@ -1,0 +1,89 @@
+// The independent reference: a trace executed call by call on a real GL,
+// Mesa's OSMesa with the llvmpipe driver, to compare gfxsim's frames with.
+//
+// Context: OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL) - RGBA8
+// colour, 24-bit depth, no stencil or accumulation buffer, GL's default
+// state untouched (the renderer itself never changes GL state: only the
+// trace's calls do). `window W H` binds a zero-filled W x H RGBA8 buffer with
+// OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H); a later `window` of
+// another size binds a new buffer to the same context, so GL state carries
+// over and, as GL does for a resized window, the viewport and scissor box
+// keep the size of the first window until the trace sets them. `present`
+// calls glFinish, after which frame() holds the image.
+// GALLIUM_DRIVER is set to llvmpipe unless the environment already names a
+// driver; LP_NUM_THREADS is left to the caller.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "call.h"
+#include "client_memory.h"
+#include "image.h"
+#include "trace_io.h"
+
+struct osmesa_context;
+
+namespace gfx::ref {
+
+// Where the calls come from, for error messages.
+struct TraceSource {
+  std::string path;  // empty: calls built in memory
+  trace::TraceFormat format = trace::TraceFormat::Text;
+};
+
+class ReferenceRenderer {
+ public:
+  // The largest window side (OSMesa's OSMESA_MAX_WIDTH / _HEIGHT).
+  static constexpr int kMaxWindowSide = 16384;
+
+  // Throws std::runtime_error when OSMesa cannot create a context.
+  explicit ReferenceRenderer(TraceSource source = {});
+  ~ReferenceRenderer();
+  ReferenceRenderer(const ReferenceRenderer&) = delete;
+  ReferenceRenderer& operator=(const ReferenceRenderer&) = delete;
+
+  // Executes one call; true when it was a `present`. Throws
+  // trace::TraceError, located at the call's line or offset, for a call
+  // that the trace format forbids or that would read outside client memory.
+  // `borrow_data`: a `data` call's bytes are referenced, not copied (the
+  // call must then outlive this renderer).
+  bool execute(const trace::Call& call, bool borrow_data = false);
+
+  // The colour buffer as of the last glFinish, top scanline first.
+  Image frame() const;
+  uint64_t frames_presented() const { return frames_; }
+  bool has_window() const { return width_ > 0; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  // GL_RENDERER of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)";
+  // empty before the first window.
+  std::string gl_renderer() const;
+
+ private:
+  void make_current();
+  void on_window(const trace::Call& c);
+  void run_renderer_call(const trace::Call& c);
+  void set_pointer(const trace::Call& c, ArrayKind kind);
+  void sync_arrays(const Resolved* candidate);
+  void check_enabled_arrays(int64_t first, int64_t last) const;
+  void draw_elements(const trace::Call& c, bool ranged);
+  void call_lists(const trace::Call& c);
+  void tex_image_2d(const trace::Call& c);
+  [[noreturn]] void fail(const trace::Call& c, const std::string& what) const;
+
+  TraceSource source_;
+  osmesa_context* context_ = nullptr;
+  std::vector<uint8_t> buffer_;
+  int width_ = 0, height_ = 0;
+  uint64_t frames_ = 0;
+  BlockStore blocks_;
+  std::array<ClientArray, kArrayKinds> arrays_{};
+  bool other_array_enabled_ = false;  // edge flag, index, fog or secondary colour
+  bool lists_may_change_arrays_ = false;
+};
+
+}  // namespace gfx::ref
