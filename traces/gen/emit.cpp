@@ -2,11 +2,38 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace gfx::gen {
 
 using trace::CallId;
+
+CosSin turn_fraction(int64_t k, int64_t n) {
+  k %= n;
+  if (k < 0) k += n;
+  // k/n turn = (quadrant + r/n) quarter turns, r in [0, n).
+  const int64_t quadrant = 4 * k / n, r = 4 * k - quadrant * n;
+  const double quarter = std::numbers::pi / 2;
+  CosSin v;
+  if (2 * r == n) {
+    v = {std::sqrt(0.5), std::sqrt(0.5)};  // cos and sin of pi/4 differ in libm's last bit
+  } else if (2 * r < n) {
+    const double a = quarter * static_cast<double>(r) / static_cast<double>(n);
+    v = {std::cos(a), std::sin(a)};
+  } else {
+    const double b = quarter * static_cast<double>(n - r) / static_cast<double>(n);
+    v = {std::sin(b), std::cos(b)};
+  }
+  // `+ 0.0` turns a -0 into +0.
+  switch (quadrant) {
+    case 1: return {-v.s + 0.0, v.c};
+    case 2: return {-v.c + 0.0, -v.s + 0.0};
+    case 3: return {v.s, -v.c + 0.0};
+    default: return v;
+  }
+}
 
 uint32_t gl(std::string_view name) {
   if (auto v = trace::enum_from_name(name)) return *v;

@@ -23,6 +23,15 @@ inline constexpr int64_t kMaxExactSubpixel = int64_t{1} << 24;
 inline constexpr double kTriangles = 4;
 inline constexpr double kQuads = 7;
 
+// Cosine and sine of k/n of a full turn. Reduced to the first octant before
+// libm is asked, so quarter turns are exact (0, +-1, never 6e-17 or -0) and
+// mirror-image angles give mirror-image values: symmetric scenes stay
+// symmetric to the last bit.
+struct CosSin {
+  double c, s;
+};
+CosSin turn_fraction(int64_t k, int64_t n);
+
 // The value of a GL enum by name, from gl_enums.def; throws std::logic_error
 // for a name the table lacks (a generator bug, not bad input).
 uint32_t gl(std::string_view name);

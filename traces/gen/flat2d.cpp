@@ -49,8 +49,8 @@ void gen_radial(const GenOptions& opts, trace::TraceWriter& out) {
   const int64_t cx = grid(opts.width) / 2, cy = grid(opts.height) / 2;
   const auto r = static_cast<double>(radial_radius_subpixel(opts.width, opts.height));
   const auto rim = [&](int64_t half_steps) {
-    const double a = std::numbers::pi * static_cast<double>(half_steps) / static_cast<double>(n);
-    em.vertex_subpixel(cx + std::llround(r * std::cos(a)), cy + std::llround(r * std::sin(a)));
+    const CosSin a = turn_fraction(half_steps, 2 * n);
+    em.vertex_subpixel(cx + std::llround(r * a.c), cy + std::llround(r * a.s));
   };
   white_triangles(em, opts, [&] {
     for (int64_t i = 0; i < n; ++i) {

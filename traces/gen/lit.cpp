@@ -137,10 +137,10 @@ IndexedMesh make_uv_sphere(uint64_t target) {
   };
   vertex(0, 1, 0);
   for (int64_t i = 1; i < stacks; ++i) {
-    const double phi = std::numbers::pi * static_cast<double>(i) / static_cast<double>(stacks);
+    const CosSin phi = turn_fraction(i, 2 * stacks);  // pole to pole is half a turn
     for (int64_t j = 0; j < slices; ++j) {
-      const double theta = 2 * std::numbers::pi * static_cast<double>(j) / static_cast<double>(slices);
-      vertex(std::sin(phi) * std::cos(theta), std::cos(phi), -std::sin(phi) * std::sin(theta));
+      const CosSin theta = turn_fraction(j, slices);
+      vertex(phi.s * theta.c, phi.c, -phi.s * theta.s + 0.0);
     }
   }
   vertex(0, -1, 0);
