@@ -35,7 +35,7 @@ function(gfx_systemc_test name)
 endfunction()
 
 # One folder per area; each adds its own tests.
-foreach(area trace gen reference pipeline model cli golden bench)
+foreach(area trace gen reference pipeline model cli golden bench apitrace)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -72,7 +72,10 @@ void SnappyStream::read_exact(void* dst, size_t n) {
 }
 
 bool SnappyStream::next_chunk() {
-  chunk_start_ = offset();
+  // Whatever was left of the current chunk is skipped; offsets stay exact
+  // however often the end is asked for.
+  chunk_start_ = chunk_start_ + static_cast<uint64_t>(end - chunk_begin_);
+  chunk_begin_ = cur = end;
   if (!pending_error_.empty()) fail_at_file_offset(pending_error_offset_, pending_error_);
   chunk_file_offset_ = file_pos_;
   const uint64_t left = file_size_ - std::min(file_size_, file_pos_);
