@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fmt/format.h>
@@ -27,7 +28,15 @@ FileSource::FileSource(std::string path) : path_(std::move(path)) {
     throw TraceError(fmt::format("{}: error: is a folder, not a trace file", path_));
   }
   if (S_ISREG(st.st_mode)) file_size_ = static_cast<uint64_t>(st.st_size);
-  buf_.resize(kReadBufferSize + 1);
+  // A small file gets a small buffer (tests open thousands), but never one
+  // too small for the longest token of the text form.
+  constexpr size_t kMinBuffer = 64 * 1024;
+  static_assert(kMinBuffer > 2 * kMaxTextToken);
+  capacity_ = S_ISREG(st.st_mode)
+                  ? std::clamp<size_t>(static_cast<size_t>(std::min<uint64_t>(file_size_, kReadBufferSize)),
+                                       kMinBuffer, kReadBufferSize)
+                  : kReadBufferSize;
+  buf_.reset(new uint8_t[capacity_ + 1]);
   buf_[0] = '\n';
 }
 
@@ -56,11 +65,11 @@ size_t FileSource::read_some(uint8_t* dst, size_t n) {
 size_t FileSource::refill(const uint8_t* keep) {
   const size_t drop = static_cast<size_t>(keep - begin());
   const size_t kept = len_ - drop;
-  if (drop > 0 && kept > 0) std::memmove(buf_.data(), buf_.data() + drop, kept);
+  if (drop > 0 && kept > 0) std::memmove(buf_.get(), buf_.get() + drop, kept);
   offset_ += drop;
   len_ = kept;
   size_t got = 0;
-  if (!eof_ && len_ < kReadBufferSize) got = read_some(buf_.data() + len_, kReadBufferSize - len_);
+  if (!eof_ && len_ < capacity_) got = read_some(buf_.get() + len_, capacity_ - len_);
   len_ += got;
   buf_[len_] = '\n';
   return got;

@@ -1,5 +1,5 @@
-// A file read through one fixed-size buffer (kReadBufferSize), so a reader's
-// memory stays flat however large the trace. POSIX read(), no iostreams: the
+// A file read through one fixed-size buffer (kReadBufferSize, less for a
+// small file), so a reader's memory stays flat however large the trace. POSIX read(), no iostreams: the
 // readers scan the buffer in place.
 //
 // The byte after the last valid one is always '\n', a sentinel that lets the
@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
-#include <vector>
+#include <memory>
 
 namespace gfx::trace {
 
@@ -26,8 +26,8 @@ class FileSource {
   // Size from fstat (0 for a pipe or other non-regular file).
   uint64_t file_size() const { return file_size_; }
 
-  const uint8_t* begin() const { return buf_.data(); }
-  const uint8_t* end() const { return buf_.data() + len_; }
+  const uint8_t* begin() const { return buf_.get(); }
+  const uint8_t* end() const { return buf_.get() + len_; }
   // File offset of begin().
   uint64_t offset() const { return offset_; }
   uint64_t offset_of(const uint8_t* p) const { return offset_ + static_cast<uint64_t>(p - begin()); }
@@ -50,7 +50,8 @@ class FileSource {
   std::string path_;
   int fd_ = -1;
   uint64_t file_size_ = 0;
-  std::vector<uint8_t> buf_;
+  std::unique_ptr<uint8_t[]> buf_;  // capacity_ + 1 for the sentinel
+  size_t capacity_ = 0;
   size_t len_ = 0;
   uint64_t offset_ = 0;
   bool eof_ = false;

@@ -381,22 +381,25 @@ class TextReader final : public TraceReader {
                          text::quote(t.text));
       arg_fail(out, t);
     };
-    if (t.text.size() < 2 || t.text[0] != '@' || t.text[1] < '0' || t.text[1] > '9') bad();
+    const auto digits = [](std::string_view s) {
+      return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
+    };
+    if (t.text.empty() || t.text[0] != '@') bad();
     const std::string_view body = t.text.substr(1);
     const size_t plus = body.find('+');
-    int64_t id, offset = 0;
+    const std::string_view id_text = body.substr(0, plus);
+    const std::string_view offset_text =
+        plus == std::string_view::npos ? std::string_view("0") : body.substr(plus + 1);
+    if (!digits(id_text) || !digits(offset_text)) bad();
+    int64_t id, offset;
     std::string ignored;
-    if (!text::parse_integer(body.substr(0, plus), 1, std::numeric_limits<uint32_t>::max(), "", id, ignored)) {
+    if (!text::parse_integer(id_text, 1, std::numeric_limits<uint32_t>::max(), "", id, ignored)) {
       err_ = fmt::format("data block id must be 1..4294967295 in {}", text::quote(t.text));
       arg_fail(out, t);
     }
-    if (plus != std::string_view::npos) {
-      const std::string_view off = body.substr(plus + 1);
-      if (off.empty() || off[0] < '0' || off[0] > '9') bad();
-      if (!text::parse_integer(off, 0, std::numeric_limits<uint32_t>::max(), "", offset, ignored)) {
-        err_ = fmt::format("data offset must be 0..4294967295 in {}", text::quote(t.text));
-        arg_fail(out, t);
-      }
+    if (!text::parse_integer(offset_text, 0, std::numeric_limits<uint32_t>::max(), "", offset, ignored)) {
+      err_ = fmt::format("data offset must be 0..4294967295 in {}", text::quote(t.text));
+      arg_fail(out, t);
     }
     return DataRef{static_cast<uint32_t>(id), static_cast<uint32_t>(offset)};
   }
