@@ -5,7 +5,7 @@ target_link_libraries(gfx_trace_test_util PUBLIC gfx_trace GTest::gtest)
 
 gfx_unit_test(trace_io_test
   SOURCES roundtrip_test.cpp text_errors_test.cpp binary_errors_test.cpp open_trace_test.cpp
-          robustness_test.cpp
+          robustness_test.cpp format_doc_test.cpp
   LIBS gfx_trace_test_util)
 gfx_unit_test(trace_stats_test SOURCES trace_stats_test.cpp LIBS gfx_trace_test_util)
 gfx_unit_test(trace_cli_test SOURCES trace_cli_test.cpp LIBS gfx_trace_test_util nlohmann_json::nlohmann_json)
