@@ -133,7 +133,7 @@ TEST_F(GenCli, BadOptionsExitWithStatusTwoAndSayWhy) {
       {"gen mesh -o OUT", "mesh needs a file"},
       {"gen mesh /nonexistent/x.obj -o OUT", "/nonexistent/x.obj: cannot read the mesh"},
       {"gen sphere extra.obj -o OUT", "sphere takes no input file"},
-      {"gen comb --size 20x20 -o OUT", "the default count 32: comb takes 1..6 teeth"},
+      {"gen comb --size 20x20 -o OUT", "the default count 32: comb takes 1..4 teeth"},
   };
   for (const auto& c : cases) {
     std::string args = c.args;

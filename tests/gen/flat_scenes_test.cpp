@@ -161,21 +161,31 @@ TEST(RadialScene, TooManySpokesForTheWindowIsRejected) {
   for (const auto& t : tris) ASSERT_GT(twice_area(t), 0.0);
 }
 
-TEST(CombScene, TeethNarrowFromTwoPixelsToSubPixelWithoutTouching) {
-  const auto tris = triangles_2d(record(options("comb")));
-  ASSERT_EQ(tris.size(), 32u);
+class CombCount : public ::testing::TestWithParam<uint64_t> {};
+
+TEST_P(CombCount, TeethNarrowFromTwoPixelsToSubPixelWithoutTouching) {
+  GenOptions o = options("comb");
+  o.count = GetParam() ? GetParam() : max_count(o);
+  const auto tris = triangles_2d(record(o));
+  ASSERT_EQ(tris.size(), *o.count);
   float last_right = -1, last_width = 3;
+  std::set<int> phases;  // the apex's position within its pixel
   for (const auto& t : tris) {
     const Box b = bbox(t);
-    EXPECT_LT(b.w(), last_width);
-    EXPECT_GT(b.x0, last_right + 1);  // a gap of more than a pixel
+    EXPECT_LE(b.w(), last_width);
+    EXPECT_GE(b.x0, last_right + 1);  // at least a pixel apart
     EXPECT_NEAR(b.h(), 480 * 0.8, 1);  // long
     EXPECT_GT(twice_area(t), 0.0);
+    for (const Vertex& v : t.v) EXPECT_TRUE(on_grid(v.x) && on_grid(v.y));
+    phases.insert(int(std::lround(t.v[2].x * 256)) & 255);
     last_right = b.x1, last_width = b.w();
   }
   EXPECT_EQ(bbox(tris.front()).w(), 2.0f);
-  EXPECT_LT(bbox(tris.back()).w(), 0.1f);
+  EXPECT_NEAR(bbox(tris.back()).w(), 2.0 / double(*o.count), 1.0 / 256);  // 1/16 px for 32
+  EXPECT_GT(phases.size(), tris.size() * 3 / 4);
 }
+
+INSTANTIATE_TEST_SUITE_P(Gen, CombCount, ::testing::Values(32, 1, 0 /* the most */));
 
 TEST(FillScene, FullWindowQuadsInChangingColours) {
   GenOptions o = options("fill");

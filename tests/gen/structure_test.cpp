@@ -121,7 +121,7 @@ TEST(GenOptionsCheck, RejectsBadValuesWithAMessage) {
   o.frames = 16;
   EXPECT_NE(message(o).find("at most"), std::string::npos) << message(o);
   o = options("comb");
-  o.width = 40;  // room for 12 teeth, not the default 32
+  o.width = 40;  // room for 9 teeth, not the default 32
   EXPECT_NE(message(o).find("default count 32"), std::string::npos) << message(o);
   o = options("mesh");
   o.mesh_path.clear();

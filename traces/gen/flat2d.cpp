@@ -61,9 +61,12 @@ void gen_radial(const GenOptions& opts, trace::TraceWriter& out) {
   });
 }
 
-// N upright teeth evenly spaced over the middle 90% of the width, from 10% to
-// 90% of the height. Tooth i's base is 2*(N-i)/N pixels wide (at least one
-// grid step) and narrows to its apex, so widths run from 2 px to sub-pixel.
+// N upright teeth spaced over the middle 90% of the width, from 10% to 90% of
+// the height. Tooth i's base is 2*(N-i)/N pixels wide (at least one grid
+// step) and narrows to its apex, so widths run from 2 px to sub-pixel. Each
+// tooth's centre is shifted by a different sub-pixel phase (89*i mod 256
+// grid steps, 89 being odd visits every phase), so point sampling meets the
+// narrow teeth in every relation to the pixel centres, not in one.
 void gen_comb(const GenOptions& opts, trace::TraceWriter& out) {
   Emitter em(out);
   const auto n = static_cast<int64_t>(effective_count(opts));
@@ -73,7 +76,8 @@ void gen_comb(const GenOptions& opts, trace::TraceWriter& out) {
   white_triangles(em, opts, [&] {
     for (int64_t i = 0; i < n; ++i) {
       const int64_t width = std::max<int64_t>(1, (2 * kSubpixel * (n - i) + n / 2) / n);
-      const int64_t left = x0 + slot * i + slot / 2 - width / 2;
+      const int64_t phase = (89 * i) % kSubpixel - kSubpixel / 2;
+      const int64_t left = x0 + slot * i + slot / 2 + phase - width / 2;
       em.vertex_subpixel(left, y_base);
       em.vertex_subpixel(left + width, y_base);
       em.vertex_subpixel(left + width / 2, y_apex);

@@ -55,8 +55,9 @@ uint64_t effective_count(const GenOptions& opts) {
 uint64_t max_count(const GenOptions& opts) {
   const std::string_view n = scene_or_throw(opts).name;
   if (n == "radial") return radial_max_spokes(opts.width, opts.height);
-  // Teeth sit in slots of at least 3 px (2 px tooth + gap) across 90% of the width.
-  if (n == "comb") return static_cast<uint64_t>(opts.width) * 3 / 10;
+  // Teeth sit in slots of at least 4 px across 90% of the width: a 2 px tooth,
+  // its phase shift of up to a pixel, and a gap.
+  if (n == "comb") return static_cast<uint64_t>(opts.width) * 9 / 40;
   if (n == "random" || n == "tiny") return uint64_t{1} << 24;
   if (n == "sphere") return uint64_t{1} << 22;  // the arrays stay under ~150 MB
   if (n == "fill") return 4096;
