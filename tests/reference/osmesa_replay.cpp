@@ -85,24 +85,33 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+void print_row(const char* label, const std::vector<double>& ms) {
+  if (ms.empty()) return;
+  const double med = median(ms);
+  std::printf("%-20s %8zu %12.3f %10.3f %10.3f %12.1f\n", label, ms.size(), med,
+              *std::min_element(ms.begin(), ms.end()), *std::max_element(ms.begin(), ms.end()),
+              med > 0 ? 1000.0 / med : 0.0);
+}
+
 int bench(const std::string& trace_path, int replays) {
   using Clock = std::chrono::steady_clock;
   gfx::trace::TraceFormat format{};
   const auto calls = read_all(trace_path, format);
-  std::vector<double> frame_ms, replay_ms_per_frame;
+  // The first frame of each replay runs on a fresh context and so includes
+  // llvmpipe's shader compilation: it is reported apart.
+  std::vector<double> all_ms, first_ms, later_ms;
   std::string renderer_name;
   uint64_t frames_per_replay = 0;
   for (int rep = 0; rep < replays; ++rep) {
     gfx::ref::ReferenceRenderer renderer({trace_path, format});
     uint64_t frames = 0;
-    double total = 0;
     auto last = Clock::now();
     for (const auto& call : calls) {
       if (!renderer.execute(call, /*borrow_data=*/true)) continue;
       const auto now = Clock::now();
       const double ms = std::chrono::duration<double, std::milli>(now - last).count();
-      frame_ms.push_back(ms);
-      total += ms;
+      all_ms.push_back(ms);
+      (frames == 0 ? first_ms : later_ms).push_back(ms);
       ++frames;
       last = now;
     }
@@ -111,19 +120,16 @@ int bench(const std::string& trace_path, int replays) {
       return kExitBadInput;
     }
     frames_per_replay = frames;
-    replay_ms_per_frame.push_back(total / double(frames));
     if (renderer_name.empty()) renderer_name = renderer.gl_renderer();
   }
   const char* threads = std::getenv("LP_NUM_THREADS");
-  std::printf("trace %s\nrenderer %s, LP_NUM_THREADS=%s\n", trace_path.c_str(), renderer_name.c_str(),
-              threads ? threads : "(unset)");
-  std::printf("%8s %14s %16s %13s %13s %17s\n", "replays", "frames/replay", "median ms/frame", "min ms/frame",
-              "max ms/frame", "median frames/s");
-  const double med = median(frame_ms);
-  std::printf("%8d %14llu %16.3f %13.3f %13.3f %17.1f\n", replays, (unsigned long long)frames_per_replay, med,
-              *std::min_element(frame_ms.begin(), frame_ms.end()),
-              *std::max_element(frame_ms.begin(), frame_ms.end()), med > 0 ? 1000.0 / med : 0.0);
-  std::printf("median over replays of (replay time / frames): %.3f ms\n", median(replay_ms_per_frame));
+  std::printf("trace %s: %d replays of %llu frames\nrenderer %s, LP_NUM_THREADS=%s\n", trace_path.c_str(),
+              replays, (unsigned long long)frames_per_replay, renderer_name.c_str(), threads ? threads : "(unset)");
+  std::printf("%-20s %8s %12s %10s %10s %12s\n", "frames", "count", "median ms", "min ms", "max ms",
+              "median fps");
+  print_row("all", all_ms);
+  print_row("first of a replay", first_ms);
+  print_row("after the first", later_ms);
   return kExitOk;
 }
 

@@ -159,7 +159,11 @@ TEST(OsmesaReplay, BenchPrintsTimePerFrame) {
                                  "gfxtrace 1\nwindow 32 32\nglRectf -1 -1 1 1\npresent\nglRectf -1 -1 0 0\npresent\n");
   const Outcome r = replay(dir, t.string() + " --bench 3");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("median ms/frame"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("3 replays of 2 frames"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("median ms"), std::string::npos) << r.out;
+  // 6 frames in all, 3 first frames, 3 later ones.
+  EXPECT_NE(r.out.find("\nall                         6"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\nafter the first             3"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("llvmpipe"), std::string::npos) << r.out;
   const Outcome none = replay(dir, write_trace(dir, "none.gtr", "gfxtrace 1\nwindow 8 8\n").string() + " --bench 1");
   EXPECT_EQ(none.status, 2);

@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <initializer_list>
+#include <set>
 
 #include "gl_dispatch.h"
 #include "reference_renderer.h"
@@ -281,6 +282,34 @@ TEST(ReferenceRenderer, EveryCallOfTheFormatIsDispatched) {
     EXPECT_NO_THROW(r.execute(c)) << gfx::trace::call_info(id).name;
   }
   EXPECT_TRUE(r.execute(present()));
+}
+
+}  // namespace
+
+namespace {
+
+// GL_DITHER is on by default; gfxsim models no dithering, which is right
+// only while llvmpipe ignores it for RGBA8. A smooth gradient through every
+// colour level shows it: the frames with and without dithering are equal.
+TEST(ReferenceRenderer, DitherHasNoEffectOnLlvmpipe) {
+  const auto gradient = [](bool dither) {
+    Scene s;
+    s.run({window(256, 64), make_call(CallId::glShadeModel, {GL_SMOOTH}),
+           make_call(dither ? CallId::glEnable : CallId::glDisable, {GL_DITHER}),
+           make_call(CallId::glBegin, {GL_QUADS}), make_call(CallId::glColor3f, {0, 0.3, 1}),
+           make_call(CallId::glVertex2f, {-1, -1}), make_call(CallId::glColor3f, {1, 0.7, 0}),
+           make_call(CallId::glVertex2f, {1, -1}), make_call(CallId::glColor3f, {0.5, 1, 0.2}),
+           make_call(CallId::glVertex2f, {1, 1}), make_call(CallId::glColor3f, {0.1, 0, 0.9}),
+           make_call(CallId::glVertex2f, {-1, 1}), make_call(CallId::glEnd), present()});
+    return s.frames.at(0);
+  };
+  const Image on = gradient(true), off = gradient(false);
+  const gfx::ImageDiff d = gfx::compare_images(on, off);
+  EXPECT_TRUE(d.identical()) << d.differing_pixels << " pixels differ, max " << d.max_abs_diff;
+  // The gradient really has many levels (the test could not fail otherwise).
+  std::set<uint8_t> reds;
+  for (size_t i = 0; i < on.rgba.size(); i += 4) reds.insert(on.rgba[i]);
+  EXPECT_GT(reds.size(), 200u);
 }
 
 }  // namespace
