@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "common/fp_env.h"
 #include "common/unorm.h"
 
 namespace gfx {
@@ -16,6 +17,18 @@ PixelRect intersect(const PixelRect& a, const PixelRect& b) {
   return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
 }
 
+// A GL window rectangle (origin bottom-left, y up) in device coordinates.
+PixelRect device_rect(int x, int y, int w, int h, int surface_height) {
+  return {x, surface_height - (y + h), x + w, surface_height - y};
+}
+
+// The scissor rectangle, or the whole surface with the test off.
+PixelRect scissor_rect(const RasterState& r, int width, int height) {
+  const PixelRect all{0, 0, width, height};
+  if (!r.scissor_enabled) return all;
+  return intersect(all, device_rect(r.scissor_x, r.scissor_y, r.scissor_w, r.scissor_h, height));
+}
+
 WindowVertex colours_only(const ClipVertex& v) {
   WindowVertex w{};
   w.front_color = v.front_color;
@@ -26,7 +39,9 @@ WindowVertex colours_only(const ClipVertex& v) {
 
 }  // namespace
 
-FunctionalPipeline::FunctionalPipeline(FillConvention fill) { setup_.set_fill_convention(fill); }
+FunctionalPipeline::FunctionalPipeline(const Options& options) : options_(options) {
+  setup_.set_fill_convention(options.fill);
+}
 
 void FunctionalPipeline::resize(int width, int height) {
   color_bytes_.assign(static_cast<size_t>(width) * height * 4, 0);
@@ -40,16 +55,11 @@ void FunctionalPipeline::bind_state(const std::shared_ptr<const RenderState>& s)
   if (s == state_) return;
   state_ = s;
   vertex_.prepare(*s);
-  clip_.set_viewport(s->viewport);
+  clip_.set_viewport(s->viewport, color_.height, options_.guard_band);
   const ViewportState& vp = s->viewport;
-  PixelRect rect{0, 0, color_.width, color_.height};
-  rect = intersect(rect, {vp.x, vp.y, vp.x + vp.width, vp.y + vp.height});
-  if (s->raster.scissor_enabled) {
-    const RasterState& r = s->raster;
-    rect = intersect(rect, {r.scissor_x, r.scissor_y, r.scissor_x + r.scissor_w, r.scissor_y + r.scissor_h});
-  }
-  draw_rect_ = rect;
-  setup_.set_state(*s, rect);
+  draw_rect_ = intersect(scissor_rect(s->raster, color_.width, color_.height),
+                         device_rect(vp.x, vp.y, vp.width, vp.height, color_.height));
+  setup_.set_state(*s, draw_rect_);
   depth_test_.set_state(s->depth);
   rop_.set_state(s->blend);
 }
@@ -58,10 +68,7 @@ void FunctionalPipeline::clear(const ClearCommand& c) {
   if (!color_.valid()) return;
   ++cstats_.clears;
   const RenderState& s = *c.state;
-  PixelRect r{0, 0, color_.width, color_.height};
-  if (s.raster.scissor_enabled)
-    r = intersect(r, {s.raster.scissor_x, s.raster.scissor_y, s.raster.scissor_x + s.raster.scissor_w,
-                      s.raster.scissor_y + s.raster.scissor_h});
+  const PixelRect r = scissor_rect(s.raster, color_.width, color_.height);
   if (r.empty()) return;
   const auto& cm = s.blend.color_mask;
   if ((c.mask & GL_COLOR_BUFFER_BIT) && (cm[0] || cm[1] || cm[2] || cm[3])) {
@@ -76,7 +83,7 @@ void FunctionalPipeline::clear(const ClearCommand& c) {
     cstats_.color_pixels += static_cast<uint64_t>(r.x1 - r.x0) * (r.y1 - r.y0);
   }
   if ((c.mask & GL_DEPTH_BUFFER_BIT) && s.depth.write_mask) {
-    const uint32_t d = float_to_depth24(static_cast<float>(c.depth));
+    const uint32_t d = clear_depth24(c.depth);
     for (int y = r.y0; y < r.y1; ++y)
       std::fill(depth_.word(r.x0, y), depth_.word(r.x0, y) + (r.x1 - r.x0), d);
     cstats_.depth_pixels += static_cast<uint64_t>(r.x1 - r.x0) * (r.y1 - r.y0);
@@ -121,11 +128,18 @@ GLenum FunctionalPipeline::polygon_mode(bool front) const {
 
 void FunctionalPipeline::draw(const DrawCommand& d) {
   if (!color_.valid() || d.count == 0) return;
+  const DenormalsAreZero daz;
   bind_state(d.state);
   ++vstats_.draws;
   shade_vertices(d);
   const auto vtx = [&](uint32_t pos) -> const ClipVertex& { return shaded_[slot_of_position_[pos]]; };
-  assemble(d.mode, d.count, [&](const AssembledPrim& p) {
+  QuadSplit split = QuadSplit::BD;
+  if (d.mode == GL_QUADS && state_->raster.shade_model == GL_SMOOTH && !d.indices) {
+    const bool clipped = std::any_of(shaded_.begin(), shaded_.end(),
+                                     [&](const ClipVertex& v) { return clip_.needs_clipping(v); });
+    if (!clipped) split = QuadSplit::AC;
+  }
+  assemble(d.mode, d.count, split, [&](const AssembledPrim& p) {
     switch (p.kind) {
       case PrimKind::Triangle:
         ++astats_.triangles;
@@ -154,8 +168,9 @@ void FunctionalPipeline::draw_triangle(const ClipVertex& a, const ClipVertex& b,
   WindowVertex w[ClipPolygon::kMax];
   for (int i = 0; i < poly.count; ++i) w[i] = clip_.to_window(poly.v[i]);
   SetupTriangle t;
-  for (int i = 1; i + 1 < poly.count; ++i) {
-    if (!setup_.setup(w[0], w[i], w[i + 1], prov, t)) continue;
+  // Mesa's fan of a clipped polygon: (v[i-1], v[i], v[0]).
+  for (int i = 2; i < poly.count; ++i) {
+    if (!setup_.setup(w[i - 1], w[i], w[0], prov, t)) continue;
     if (fill_only || polygon_mode(t.front_facing) == GL_FILL) {
       fill_triangle(t);
       continue;

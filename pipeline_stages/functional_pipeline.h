@@ -64,7 +64,12 @@ class FunctionalPipeline : public PipelineSink {
  public:
   using FrameCallback = std::function<void(const ColorSurface& frame, uint64_t index)>;
 
-  explicit FunctionalPipeline(FillConvention fill = FillConvention::TopLeft);
+  struct Options {
+    FillConvention fill = FillConvention::BottomLeft;
+    float guard_band = 1.0f;  // 1: clip x/y exactly at the viewport, as Mesa
+  };
+  FunctionalPipeline() : FunctionalPipeline(Options{}) {}
+  explicit FunctionalPipeline(const Options& options);
 
   void set_frame_callback(FrameCallback cb) { on_frame_ = std::move(cb); }
 
@@ -90,6 +95,7 @@ class FunctionalPipeline : public PipelineSink {
   void emit_block(const SetupTriangle& t, int x, int y, CoverageMask mask);
   GLenum polygon_mode(bool front) const;
 
+  Options options_;
   std::shared_ptr<const RenderState> state_;
   PixelRect draw_rect_;
   VertexCore vertex_;

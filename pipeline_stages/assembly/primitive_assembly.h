@@ -1,13 +1,17 @@
 // Primitive assembly: turns a draw's vertex sequence into points, lines and
 // triangles for every glBegin mode.
 //
-// Fidelity note: GL 1.5 section 2.6.1 and Table 2.8. Strips alternate the
-// winding so every triangle keeps the strip's orientation; the provoking
-// vertex (flat shading colour) is the last vertex of each primitive, except
-// GL_POLYGON, where it is the first. Quads and polygons are split into
-// triangles sharing an edge, with an edge mask telling which edges belong
-// to the original polygon (for glPolygonMode GL_LINE). Incomplete trailing
-// primitives are dropped, as GL does.
+// Fidelity note: GL 1.5 section 2.6.1 and Table 2.8, in the vertex orders
+// Mesa llvmpipe emits (MESA_RULES.md section 7), which matter because the
+// float attribute setup is not symmetric in its vertices. Strips alternate
+// the winding so every triangle keeps the strip's orientation; the
+// provoking vertex (flat shading colour) is the last vertex of each
+// primitive, except GL_POLYGON, where it is the first. Quads, quad strips
+// and polygons are split into triangles, with an edge mask telling which
+// edges belong to the original polygon (for glPolygonMode GL_LINE). A quad
+// a,b,c,d is split on the a-c diagonal when llvmpipe does (smooth shading,
+// non-indexed, nothing clipped in the draw) and on b-d otherwise.
+// Incomplete trailing primitives are dropped, as GL does.
 #pragma once
 
 #include <GL/gl.h>
@@ -32,9 +36,11 @@ PrimKind kind_of_mode(GLenum mode);
 // and polygons into triangles).
 uint64_t primitive_count(GLenum mode, uint64_t count);
 
+enum class QuadSplit : uint8_t { AC, BD };
+
 // Calls emit(const AssembledPrim&) for each primitive of the sequence.
 template <class Emit>
-void assemble(GLenum mode, uint32_t count, Emit&& emit) {
+void assemble(GLenum mode, uint32_t count, QuadSplit split, Emit&& emit) {
   auto tri = [&](uint32_t a, uint32_t b, uint32_t c, uint32_t prov, uint8_t edges, uint32_t poly) {
     emit(AssembledPrim{PrimKind::Triangle, {a, b, c}, prov, edges, poly});
   };
@@ -71,24 +77,31 @@ void assemble(GLenum mode, uint32_t count, Emit&& emit) {
       for (uint32_t i = 1; i + 1 < count; ++i) tri(0, i, i + 1, i + 1, 7, i - 1);
       break;
     case GL_QUADS:
-      for (uint32_t i = 0; i + 3 < count; i += 4) {
-        tri(i, i + 1, i + 3, i + 3, 0b101, i / 4);      // edges 0-1 and 3-0
-        tri(i + 1, i + 2, i + 3, i + 3, 0b011, i / 4);  // edges 1-2 and 2-3
+      for (uint32_t a = 0; a + 3 < count; a += 4) {
+        const uint32_t b = a + 1, c = a + 2, d = a + 3;
+        if (split == QuadSplit::AC) {
+          tri(a, b, c, d, 0b011, a / 4);
+          tri(a, c, d, d, 0b110, a / 4);
+        } else {
+          tri(a, b, d, d, 0b101, a / 4);
+          tri(b, c, d, d, 0b011, a / 4);
+        }
       }
       break;
     case GL_QUAD_STRIP:
-      for (uint32_t i = 0; i + 3 < count; i += 2) {
-        // Quad (v2i, v2i+1, v2i+3, v2i+2) in GL's order, provoking v2i+3.
-        tri(i, i + 1, i + 2, i + 3, 0b101, i / 2);
-        tri(i + 1, i + 3, i + 2, i + 3, 0b011, i / 2);
+      // Quad q is (a, b, d, c) in GL's order, provoking d.
+      for (uint32_t a = 0; a + 3 < count; a += 2) {
+        const uint32_t b = a + 1, c = a + 2, d = a + 3;
+        tri(a, b, d, d, 0b011, a / 2);
+        tri(c, a, d, d, 0b101, a / 2);
       }
       break;
     case GL_POLYGON:
-      for (uint32_t i = 1; i + 1 < count; ++i) {
-        uint8_t edges = 0b010;                 // v[i] -> v[i+1]
-        if (i == 1) edges |= 0b001;            // v0 -> v1
-        if (i + 2 == count) edges |= 0b100;    // v[last] -> v0
-        tri(0, i, i + 1, 0, edges, 0);
+      for (uint32_t i = 2; i < count; ++i) {
+        uint8_t edges = 0b001;               // v[i-1] -> v[i]
+        if (i + 1 == count) edges |= 0b010;  // v[last] -> v0
+        if (i == 2) edges |= 0b100;          // v0 -> v1
+        tri(i - 1, i, 0, 0, edges, 0);
       }
       break;
     default:

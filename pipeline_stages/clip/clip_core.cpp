@@ -1,74 +1,90 @@
 #include "clip_core.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gfx {
 namespace {
 
-enum Plane { kNear, kFar, kLeft, kRight, kBottom, kTop, kNumPlanes };
+enum Plane { kRight, kLeft, kTop, kBottom, kNear, kFar, kNumPlanes };
 
 bool finite4(const Vec4& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w);
 }
 
-Vec4 lerp(const Vec4& a, const Vec4& b, float t) {
-  return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t, a.w + (b.w - a.w) * t};
+Vec4 lerp(const Vec4& out, const Vec4& in, float t) {
+  return {out.x + t * (in.x - out.x), out.y + t * (in.y - out.y), out.z + t * (in.z - out.z),
+          out.w + t * (in.w - out.w)};
 }
 
-ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t) {
-  return {lerp(a.clip, b.clip, t), lerp(a.front_color, b.front_color, t),
-          lerp(a.back_color, b.back_color, t), lerp(a.texcoord, b.texcoord, t)};
+// The new vertex `out + t * (in - out)`, every attribute alike.
+ClipVertex lerp(const ClipVertex& out, const ClipVertex& in, float t) {
+  ClipVertex v{lerp(out.clip, in.clip, t), lerp(out.front_color, in.front_color, t),
+               lerp(out.back_color, in.back_color, t), lerp(out.texcoord, in.texcoord, t)};
+  v.generated = true;
+  return v;
+}
+
+// Round to nearest, ties to even (cvtps2dq), saturating instead of UB.
+int64_t snap_fixed(float window_coord) {
+  const float v = std::nearbyint((window_coord - 0.5f) * 256.0f);
+  return static_cast<int64_t>(std::clamp(v, -2.0e9f, 2.0e9f));
 }
 
 }  // namespace
 
-void ClipCore::set_viewport(const ViewportState& vp) {
-  vp_ = vp;
-  scale_[0] = vp.width * 0.5f;
-  scale_[1] = vp.height * 0.5f;
-  scale_[2] = static_cast<float>((vp.far_val - vp.near_val) * 0.5);
-  translate_[0] = vp.x + vp.width * 0.5f;
-  translate_[1] = vp.y + vp.height * 0.5f;
-  translate_[2] = static_cast<float>((vp.far_val + vp.near_val) * 0.5);
-  // window = ndc * scale + translate must stay within +-kGuardBandPixels.
-  const auto band = [](float s, float t, float& lo, float& hi) {
-    if (s <= 0.0f) {  // empty viewport: anything but the centre is out
-      lo = -1.0f;
-      hi = 1.0f;
-      return;
-    }
-    lo = (-kGuardBandPixels - t) / s;
-    hi = (kGuardBandPixels - t) / s;
+void ClipCore::set_viewport(const ViewportState& vp, int surface_height, float guard_band) {
+  surface_height_ = surface_height;
+  // Mesa's _mesa_get_viewport_xform, then the y inversion for a window
+  // system buffer (st_atom_viewport.c), all in float.
+  const float half_w = vp.width / 2.0f, half_h = vp.height / 2.0f;
+  scale_[0] = half_w;
+  translate_[0] = half_w + static_cast<float>(vp.x);
+  scale_[1] = -half_h;
+  translate_[1] = static_cast<float>(surface_height) - (half_h + static_cast<float>(vp.y));
+  const float n = static_cast<float>(vp.near_val), f = static_cast<float>(vp.far_val);
+  scale_[2] = (f - n) / 2.0f;
+  translate_[2] = n + scale_[2];
+  // The guard band may not let window coordinates leave +-kGuardBandPixels.
+  const auto limit = [&](float half, float centre) {
+    if (half <= 0.0f) return 1.0f;
+    const float room = (kGuardBandPixels - std::fabs(centre)) / half;
+    return std::max(1.0f, std::min(guard_band, room));
   };
-  band(scale_[0], translate_[0], gx_min_, gx_max_);
-  band(scale_[1], translate_[1], gy_min_, gy_max_);
+  guard_x_ = limit(std::fabs(scale_[0]), translate_[0]);
+  guard_y_ = limit(std::fabs(scale_[1]), translate_[1]);
 }
 
+// Mesa's dot4 of the position with the plane, left to right, so that NaN
+// and infinity propagate as there (0 * Inf is NaN).
 float ClipCore::plane_distance(int plane, const Vec4& p) const {
+  float px = 0, py = 0, pz = 0, pw = 1;
   switch (plane) {
-    case kNear: return p.z + p.w;
-    case kFar: return p.w - p.z;
-    case kLeft: return p.x - gx_min_ * p.w;
-    case kRight: return gx_max_ * p.w - p.x;
-    case kBottom: return p.y - gy_min_ * p.w;
-    default: return gy_max_ * p.w - p.y;
+    case kRight: px = -1; pw = guard_x_; break;
+    case kLeft: px = 1; pw = guard_x_; break;
+    case kTop: py = -1; pw = guard_y_; break;
+    case kBottom: py = 1; pw = guard_y_; break;
+    case kNear: pz = 1; break;
+    default: pz = -1; break;
   }
+  return ((p.x * px + p.y * py) + p.z * pz) + p.w * pw;
 }
 
 uint32_t ClipCore::outcode(const Vec4& p) const {
+  // Unordered compares: a NaN coordinate is outside.
   uint32_t code = 0;
-  for (int k = 0; k < kNumPlanes; ++k)
-    if (plane_distance(k, p) < 0.0f) code |= 1u << k;
+  if (!(p.x <= guard_x_ * p.w)) code |= 1u << kRight;
+  if (!(0.0f <= p.x + guard_x_ * p.w)) code |= 1u << kLeft;
+  if (!(p.y <= guard_y_ * p.w)) code |= 1u << kTop;
+  if (!(0.0f <= p.y + guard_y_ * p.w)) code |= 1u << kBottom;
+  if (!(0.0f <= p.z + p.w)) code |= 1u << kNear;
+  if (!(p.z <= p.w)) code |= 1u << kFar;
   return code;
 }
 
 void ClipCore::clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
                              ClipPolygon& out) {
   out.count = 0;
-  if (!finite4(a.clip) || !finite4(b.clip) || !finite4(c.clip)) {
-    ++stats_.dropped_nonfinite;
-    return;
-  }
   const uint32_t ca = outcode(a.clip), cb = outcode(b.clip), cc = outcode(c.clip);
   if (ca & cb & cc) {
     ++stats_.trivially_rejected;
@@ -90,20 +106,36 @@ void ClipCore::clip_triangle(const ClipVertex& a, const ClipVertex& b, const Cli
   for (int k = 0; k < kNumPlanes; ++k) {
     if (!(any & (1u << k))) continue;
     dst->count = 0;
-    for (int i = 0; i < src->count; ++i) {
-      const ClipVertex& p = src->v[i];
-      const ClipVertex& q = src->v[(i + 1) % src->count];
-      const float dp = plane_distance(k, p.clip), dq = plane_distance(k, q.clip);
-      if (dp >= 0.0f) dst->v[dst->count++] = p;
-      if ((dp >= 0.0f) != (dq >= 0.0f)) {
-        // Interpolate from the inside vertex so that an edge shared by two
-        // triangles gets the same new vertex whichever way it is walked.
-        const bool p_in = dp >= 0.0f;
-        const ClipVertex& in = p_in ? p : q;
-        const ClipVertex& outv = p_in ? q : p;
-        const float din = p_in ? dp : dq, dout = p_in ? dq : dp;
-        dst->v[dst->count++] = lerp(in, outv, din / (din - dout));
+    const ClipVertex* prev = &src->v[0];
+    float dp_prev = plane_distance(k, prev->clip);
+    for (int i = 1; i <= src->count; ++i) {
+      const ClipVertex* cur = &src->v[i % src->count];
+      const float dp = plane_distance(k, cur->clip);
+      if (!std::isfinite(dp) || !std::isfinite(dp_prev)) {
+        out.count = 0;
+        ++stats_.dropped_nonfinite;
+        return;
       }
+      bool crossing;
+      if (dp_prev >= 0.0f) {
+        dst->v[dst->count++] = *prev;
+        crossing = dp < 0.0f;
+      } else {
+        crossing = !(dp < 0.0f);
+      }
+      if (crossing) {
+        const float denom = dp - dp_prev;
+        // Interpolate from the vertex nearer the plane, as Mesa does.
+        if (dp < 0.0f) {  // going out
+          dst->v[dst->count++] = -dp < dp_prev ? lerp(*cur, *prev, dp / denom)
+                                               : lerp(*prev, *cur, -dp_prev / denom);
+        } else {  // coming in
+          dst->v[dst->count++] = -dp_prev < dp ? lerp(*prev, *cur, -dp_prev / denom)
+                                               : lerp(*cur, *prev, dp / denom);
+        }
+      }
+      prev = cur;
+      dp_prev = dp;
     }
     std::swap(src, dst);
     if (src->count < 3) {
@@ -113,49 +145,42 @@ void ClipCore::clip_triangle(const ClipVertex& a, const ClipVertex& b, const Cli
     }
   }
   if (src != &out) out = *src;
-  for (int i = 0; i < out.count; ++i) {
-    if (!(out.v[i].clip.w > 0.0f)) {
-      out.count = 0;
-      ++stats_.dropped_degenerate;
-      return;
-    }
-  }
 }
 
 bool ClipCore::clip_line(const ClipVertex& a, const ClipVertex& b, ClipVertex& oa, ClipVertex& ob) {
-  if (!finite4(a.clip) || !finite4(b.clip)) {
-    ++stats_.dropped_nonfinite;
-    return false;
-  }
   const uint32_t ca = outcode(a.clip), cb = outcode(b.clip);
   if (ca & cb) {
     ++stats_.trivially_rejected;
     return false;
   }
+  oa = a;
+  ob = b;
   if ((ca | cb) == 0) {
     ++stats_.trivially_accepted;
-    oa = a;
-    ob = b;
     return true;
   }
   ++stats_.clipped;
-  float t0 = 0.0f, t1 = 1.0f;
+  float t0 = 0.0f, t1 = 0.0f;
   for (int k = 0; k < kNumPlanes; ++k) {
-    const float da = plane_distance(k, a.clip), db = plane_distance(k, b.clip);
-    if (da < 0.0f && db < 0.0f) return false;
-    if (da < 0.0f) t0 = std::max(t0, da / (da - db));
-    if (db < 0.0f) t1 = std::min(t1, da / (da - db));
+    if (!((ca | cb) & (1u << k))) continue;
+    const float d0 = plane_distance(k, a.clip), d1 = plane_distance(k, b.clip);
+    if (!std::isfinite(d0) || !std::isfinite(d1)) {
+      ++stats_.dropped_nonfinite;
+      return false;
+    }
+    if (d0 < 0.0f && d1 < 0.0f) {
+      ++stats_.dropped_degenerate;
+      return false;
+    }
+    if (d1 < 0.0f) t1 = std::max(t1, d1 / (d1 - d0));
+    if (d0 < 0.0f) t0 = std::max(t0, d0 / (d0 - d1));
   }
-  if (t0 > t1) {
+  if (t0 + t1 >= 1.0f) {
     ++stats_.dropped_degenerate;
     return false;
   }
-  oa = t0 > 0.0f ? lerp(a, b, t0) : a;
-  ob = t1 < 1.0f ? lerp(a, b, t1) : b;
-  if (!(oa.clip.w > 0.0f) || !(ob.clip.w > 0.0f)) {
-    ++stats_.dropped_degenerate;
-    return false;
-  }
+  if (ca) oa = lerp(a, b, t0);
+  if (cb) ob = lerp(b, a, t1);
   return true;
 }
 
@@ -165,19 +190,32 @@ bool ClipCore::point_visible(const ClipVertex& a) {
     ++stats_.dropped_nonfinite;
     return false;
   }
-  const bool inside = p.w > 0.0f && -p.w <= p.x && p.x <= p.w && -p.w <= p.y && p.y <= p.w &&
-                      -p.w <= p.z && p.z <= p.w;
+  const bool inside = -p.w <= p.x && p.x <= p.w && -p.w <= p.y && p.y <= p.w && -p.w <= p.z && p.z <= p.w;
   if (!inside) ++stats_.trivially_rejected;
   return inside;
 }
 
 WindowVertex ClipCore::to_window(const ClipVertex& v) const {
-  const float inv_w = 1.0f / v.clip.w;
+  const float oow = 1.0f / v.clip.w;
+  float xg, yg, z;
+  if (fused_ && !v.generated) {
+    xg = std::fma(v.clip.x * oow, scale_[0], translate_[0]);
+    yg = std::fma(v.clip.y * oow, scale_[1], translate_[1]);
+    z = std::fma(v.clip.z * oow, scale_[2], translate_[2]);
+  } else {
+    xg = (v.clip.x * oow) * scale_[0] + translate_[0];
+    yg = (v.clip.y * oow) * scale_[1] + translate_[1];
+    z = (v.clip.z * oow) * scale_[2] + translate_[2];
+  }
   WindowVertex w;
-  w.x = v.clip.x * inv_w * scale_[0] + translate_[0];
-  w.y = v.clip.y * inv_w * scale_[1] + translate_[1];
-  w.z = v.clip.z * inv_w * scale_[2] + translate_[2];
-  w.inv_w = inv_w;
+  w.finite = std::isfinite(xg) && std::isfinite(yg) && std::fabs(xg) <= kGuardBandPixels &&
+             std::fabs(yg) <= kGuardBandPixels;
+  w.fx = snap_fixed(xg);
+  w.fy = snap_fixed(yg);
+  w.x = xg;
+  w.y = yg;
+  w.z = z;
+  w.inv_w = oow;
   w.front_color = v.front_color;
   w.back_color = v.back_color;
   w.texcoord = v.texcoord;

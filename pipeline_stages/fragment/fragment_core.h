@@ -1,11 +1,13 @@
 // Fragment stage core: interpolates depth and colour for the covered pixels
 // of a 4x4 block.
 //
-// Fidelity note: attributes are evaluated at pixel centres from the setup's
-// plane equations: depth linearly in window space, colours
-// perspective-correct (colour/w and 1/w interpolated, then divided), or the
+// Fidelity note (MESA_RULES.md sections 6 and 8): attributes are evaluated
+// at integer pixel positions from the setup's plane equations with two
+// fused multiply-adds (when the CPU has FMA, as llvmpipe's JIT does):
+// depth linearly in window space, colours perspective-correct (colour/w
+// and 1/w interpolated, then multiplied by the reciprocal), or the
 // provoking vertex's colour under GL_FLAT. Colours are converted to RGBA8
-// here (clamp, round), the format of the colour buffer. Texturing and fog
+// here (common/unorm.h), the format of the colour buffer. Texturing and fog
 // are not modelled yet.
 #pragma once
 
@@ -16,7 +18,7 @@
 namespace gfx {
 
 // The pixels of one 4x4 block in flight between the fragment, depth and
-// ROP stages; index k = dy * 4 + dx.
+// ROP stages; index k = dy * 4 + dx (device coordinates, y down).
 struct FragmentBlock {
   int x = 0, y = 0;
   CoverageMask mask = 0;
@@ -31,6 +33,7 @@ struct FragmentStats {
 
 class FragmentCore {
  public:
+  FragmentCore();
   // Depth of every covered pixel, as a 24-bit value.
   void compute_depth(const SetupTriangle& t, FragmentBlock& b) const;
   // Colour of every pixel still in b.mask (after the depth test).
@@ -40,6 +43,7 @@ class FragmentCore {
   const FragmentStats& stats() const { return stats_; }
 
  private:
+  bool fused_;
   FragmentStats stats_;
 };
 

@@ -1,18 +1,22 @@
-// Triangle setup core: snaps vertices to fixed point, culls, and builds the
-// edge functions and attribute plane equations the rasterizer and the
-// fragment stage evaluate.
+// Triangle setup core: culls, and builds the edge functions and attribute
+// plane equations the rasterizer and the fragment stage evaluate.
 //
-// Fidelity note (as Mesa llvmpipe, lp_setup_tri.c): window x and y are
-// snapped once, rounding to nearest, to 8 sub-pixel bits relative to the
-// pixel centre (x - 0.5), so a sample position is an integer multiple of
-// 256. Edge functions are exact 64-bit integers. The fill convention is a
-// parameter (top-left or bottom-left in GL's y-up window coordinates);
-// samples exactly on an edge belong to the triangle only on an owned edge,
-// which makes shared edges watertight: every sample of a mesh is covered
-// exactly once. Zero-area triangles (after snapping) are dropped here.
-// Attributes are interpolated with float plane equations of the unsnapped
-// window positions, evaluated at pixel centres; colours perspective-correct
-// (through 1/w), depth linear in window space.
+// Fidelity note (as Mesa llvmpipe, lp_setup_tri.c and lp_state_setup.c;
+// measured in MESA_RULES.md sections 2, 3, 5, 6, 8), in device coordinates
+// (y down): the clip stage has snapped x and y to 8 sub-pixel bits relative
+// to the pixel centre, so pixel (px, py) is sampled at (256 px, 256 py).
+// The snapped area gives facing and drops zero-area triangles; a negative
+// area swaps v0 and v1. Edge functions are exact 64-bit integers. Samples
+// exactly on an edge belong to the triangle only on an owned edge: edges
+// with the interior at larger x always, and among horizontal edges the one
+// with the interior above in GL's y-up terms (llvmpipe's bottom_edge_rule
+// for window-system buffers: FillConvention::BottomLeft), or below
+// (TopLeft, the D3D convention, a what-if). Either rule makes shared edges
+// watertight: every sample of a mesh is covered exactly once. Attribute
+// planes are float, computed from the unsnapped positions in llvmpipe's
+// vertex order and operation order, evaluated at integer pixel positions
+// with fused multiply-adds, so colours and depth match llvmpipe bit for
+// bit (colours perspective-correct through 1/w, depth linear).
 //
 // Numeric limits: |window x|, |window y| <= kGuardBandPixels (2^21) after
 // clipping, so snapped coordinates need 30 bits, edge deltas 31 bits and
@@ -29,9 +33,9 @@ namespace gfx {
 inline constexpr int kSubpixelBits = 8;
 inline constexpr int64_t kFixedOne = int64_t{1} << kSubpixelBits;
 
-enum class FillConvention : uint8_t { TopLeft, BottomLeft };
+enum class FillConvention : uint8_t { BottomLeft, TopLeft };
 
-// Pixel rectangle [x0, x1) x [y0, y1) in GL window coordinates (y up).
+// Pixel rectangle [x0, x1) x [y0, y1) in device coordinates (y down).
 struct PixelRect {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   bool empty() const { return x0 >= x1 || y0 >= y1; }
@@ -45,10 +49,10 @@ struct EdgeFunction {
   int64_t at(int64_t px, int64_t py) const { return a * (px << kSubpixelBits) + b * (py << kSubpixelBits) + c; }
 };
 
-// value(x, y) = a0 + dadx * x + dady * y at window position (x, y).
+// value(px, py) = fma(dady, py, fma(dadx, px, a0)) at integer pixel (px, py):
+// a0 already includes the half-pixel offset of the sample position.
 struct AttribPlane {
   float a0 = 0, dadx = 0, dady = 0;
-  float at(float x, float y) const { return a0 + dadx * x + dady * y; }
 };
 
 struct SetupTriangle {
@@ -67,7 +71,7 @@ struct SetupStats {
   uint64_t triangles_in = 0;
   uint64_t culled = 0;
   uint64_t zero_area = 0;
-  uint64_t out_of_range = 0;  // beyond the guard band (should not happen after clipping)
+  uint64_t out_of_range = 0;  // non-finite or beyond the guard band window position
   uint64_t empty_bounds = 0;  // bounding box outside the draw rectangle
   uint64_t triangles_out = 0;
 };
@@ -87,16 +91,10 @@ class SetupCore {
   SetupStats& stats() { return stats_; }
   const SetupStats& stats() const { return stats_; }
 
-  // Fixed-point snap of one window coordinate, relative to the pixel centre.
-  static int64_t snap(float window_coord);
-  // Whether samples exactly on the directed edge (dx, dy) of a
-  // counter-clockwise triangle belong to it.
-  bool owns_edge(int64_t dx, int64_t dy) const;
-
  private:
   const RenderState* state_ = nullptr;
   PixelRect draw_rect_;
-  FillConvention fill_ = FillConvention::TopLeft;
+  FillConvention fill_ = FillConvention::BottomLeft;
   SetupStats stats_;
 };
 
