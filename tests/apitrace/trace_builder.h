@@ -110,7 +110,7 @@ class TraceBuilder {
           structs_defined_[id] = true;
           str("S");
           uint(v.items.size());
-          for (size_t k = 0; k < v.items.size(); ++k) str("m" + std::to_string(k));
+          for (size_t k = 0; k < v.items.size(); ++k) str(numbered("m", k));
         }
         for (const auto& m : v.items) value(m);
         break;
@@ -152,7 +152,7 @@ class TraceBuilder {
     uint(id);
     str(name);
     uint(nargs);
-    for (size_t k = 0; k < nargs; ++k) str("a" + std::to_string(k));
+    for (size_t k = 0; k < nargs; ++k) str(numbered("a", k));
   }
 
   const std::string& stream() const { return s_; }
@@ -172,6 +172,12 @@ class TraceBuilder {
   std::string file_bytes(size_t chunk = 1 << 20) const { return container(s_, chunk); }
 
  private:
+  // (Not "a" + to_string(k): GCC 12 warns falsely about that in -O2 builds.)
+  static std::string numbered(const char* prefix, size_t k) {
+    std::string s(prefix);
+    s += std::to_string(k);
+    return s;
+  }
   void sint(int64_t v) {
     if (v < 0) { byte(3); uint(static_cast<uint64_t>(-v)); }
     else { byte(4); uint(static_cast<uint64_t>(v)); }

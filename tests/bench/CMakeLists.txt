@@ -14,3 +14,5 @@ function(gfx_benchmark name)
 endfunction()
 
 gfx_benchmark(trace_parse_bench SOURCES trace_parse_bench.cpp LIBS gfx_trace)
+gfx_benchmark(apitrace_bench SOURCES apitrace_bench.cpp LIBS gfx_trace PkgConfig::Snappy)
+target_compile_definitions(apitrace_bench PRIVATE GFXSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -45,6 +45,7 @@ ApitraceReader::~ApitraceReader() = default;
 
 uint64_t ApitraceReader::bytes_consumed() const { return parser_->stream().file_bytes_consumed(); }
 uint64_t ApitraceReader::file_size() const { return parser_->stream().file_size(); }
+uint64_t ApitraceReader::stream_bytes_consumed() const { return parser_->stream().offset(); }
 uint64_t ApitraceReader::version() const { return parser_->version(); }
 const std::map<std::string, std::string>& ApitraceReader::properties() const { return parser_->properties(); }
 uint64_t ApitraceReader::data_blocks() const { return mapper_->data_blocks(); }

@@ -72,6 +72,8 @@ class ApitraceReader : public TraceReader {
   uint64_t bytes_consumed() const override;
   uint64_t file_size() const override;
 
+  // Bytes of the uncompressed trace stream parsed so far.
+  uint64_t stream_bytes_consumed() const;
   uint64_t version() const;
   const std::map<std::string, std::string>& properties() const;
 
