@@ -57,8 +57,8 @@ void FunctionalPipeline::bind_state(const std::shared_ptr<const RenderState>& s)
   vertex_.prepare(*s);
   clip_.set_viewport(s->viewport, color_.height, options_.guard_band);
   const ViewportState& vp = s->viewport;
-  draw_rect_ = intersect(scissor_rect(s->raster, color_.width, color_.height),
-                         device_rect(vp.x, vp.y, vp.width, vp.height, color_.height));
+  wide_rect_ = scissor_rect(s->raster, color_.width, color_.height);
+  draw_rect_ = intersect(wide_rect_, device_rect(vp.x, vp.y, vp.width, vp.height, color_.height));
   setup_.set_state(*s, draw_rect_);
   depth_test_.set_state(s->depth);
   rop_.set_state(s->blend);
@@ -159,41 +159,36 @@ void FunctionalPipeline::draw(const DrawCommand& d) {
 
 void FunctionalPipeline::draw_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
                                        const ClipVertex& provoking, uint8_t edge_mask) {
-  const bool fill_only = state_->raster.polygon_mode_front == GL_FILL &&
-                         state_->raster.polygon_mode_back == GL_FILL;
   ClipPolygon poly;
   clip_.clip_triangle(a, b, c, poly);
   if (poly.count < 3) return;
   const WindowVertex prov = colours_only(provoking);
   WindowVertex w[ClipPolygon::kMax];
   for (int i = 0; i < poly.count; ++i) w[i] = clip_.to_window(poly.v[i]);
+  const bool fill_only = state_->raster.polygon_mode_front == GL_FILL &&
+                         state_->raster.polygon_mode_back == GL_FILL;
   SetupTriangle t;
   // Mesa's fan of a clipped polygon: (v[i-1], v[i], v[0]).
   for (int i = 2; i < poly.count; ++i) {
     if (!setup_.setup(w[i - 1], w[i], w[0], prov, t)) continue;
     if (fill_only || polygon_mode(t.front_facing) == GL_FILL) {
-      fill_triangle(t);
+      rasterize(t);
       continue;
     }
-    // glPolygonMode GL_LINE / GL_POINT: the original polygon's edges or
-    // vertices, when nothing was clipped (clipped outlines are drawn whole).
+    // glPolygonMode GL_LINE / GL_POINT: the polygon's own edges or vertices
+    // (edge flags say which edges), once per polygon, clipped as lines/points.
     const ClipVertex* v[3] = {&a, &b, &c};
-    const Vec4* flat = state_->raster.shade_model == GL_FLAT ? &t.flat_color : nullptr;
     for (int e = 0; e < 3; ++e) {
-      if (polygon_mode(t.front_facing) == GL_POINT) {
+      if (polygon_mode(t.front_facing) == GL_POINT)
         draw_point(*v[e]);
-      } else if (edge_mask & (1u << e)) {
-        ClipVertex oa, ob;
-        if (!clip_.clip_line(*v[e], *v[(e + 1) % 3], oa, ob)) continue;
-        const WindowVertex wa = clip_.to_window(oa), wb = clip_.to_window(ob);
-        line_raster_.line(wa, wb, flat, state_->raster.line_width, draw_rect_, [&](const LineFragment& f) { write_fragment(f); });
-      }
+      else if (edge_mask & (1u << e))
+        draw_line(*v[e], *v[(e + 1) % 3], provoking);
     }
-    break;  // the outline is drawn once per polygon, not per fan triangle
+    break;
   }
 }
 
-void FunctionalPipeline::fill_triangle(const SetupTriangle& t) {
+void FunctionalPipeline::rasterize(const SetupTriangle& t) {
   raster_.rasterize(t, [&](int x, int y, CoverageMask m) { emit_block(t, x, y, m); });
 }
 
@@ -214,31 +209,16 @@ void FunctionalPipeline::emit_block(const SetupTriangle& t, int x, int y, Covera
 void FunctionalPipeline::draw_line(const ClipVertex& a, const ClipVertex& b, const ClipVertex& provoking) {
   ClipVertex oa, ob;
   if (!clip_.clip_line(a, b, oa, ob)) return;
-  const WindowVertex wa = clip_.to_window(oa), wb = clip_.to_window(ob);
-  const bool flat = state_->raster.shade_model == GL_FLAT;
-  const Vec4 flat_color = provoking.front_color;
-  line_raster_.line(wa, wb, flat ? &flat_color : nullptr, state_->raster.line_width, draw_rect_,
-                    [&](const LineFragment& f) { write_fragment(f); });
+  WindowVertex wb = clip_.to_window(ob);
+  if (state_->raster.shade_model == GL_FLAT) wb.front_color = provoking.front_color;
+  SetupTriangle t;
+  if (setup_.setup_line(clip_.to_window(oa), wb, state_->raster.line_width, wide_rect_, t)) rasterize(t);
 }
 
 void FunctionalPipeline::draw_point(const ClipVertex& a) {
   if (!clip_.point_visible(a)) return;
-  const WindowVertex w = clip_.to_window(a);
-  line_raster_.point(w, state_->raster.point_size, draw_rect_, [&](const LineFragment& f) { write_fragment(f); });
-}
-
-void FunctionalPipeline::write_fragment(const LineFragment& f) {
-  FragmentBlock b;
-  b.x = f.x;
-  b.y = f.y;
-  b.mask = 1;
-  if (depth_test_.active()) {
-    b.depth[0] = float_to_depth24(f.z);
-    depth_test_.test(b, depth_);
-    if (!b.mask) return;
-  }
-  for (int i = 0; i < 4; ++i) b.rgba[0][i] = float_to_unorm8(f.color[i]);
-  rop_.write(b, color_);
+  SetupTriangle t;
+  if (setup_.setup_point(clip_.to_window(a), state_->raster.point_size, wide_rect_, t)) rasterize(t);
 }
 
 void FunctionalPipeline::present() {
@@ -253,7 +233,6 @@ PipelineStats FunctionalPipeline::stats() const {
   s.clip = clip_.stats();
   s.setup = setup_.stats();
   s.raster = raster_.stats();
-  s.lines = line_raster_.stats();
   s.fragment = fragment_.stats();
   s.depth = depth_test_.stats();
   s.rop = rop_.stats();

@@ -23,7 +23,6 @@
 #include "common/surface.h"
 #include "depth/depth_core.h"
 #include "fragment/fragment_core.h"
-#include "raster/line_raster.h"
 #include "raster/raster_core.h"
 #include "rop/rop_core.h"
 #include "setup/setup_core.h"
@@ -53,7 +52,6 @@ struct PipelineStats {
   ClipStats clip;
   SetupStats setup;
   RasterStats raster;
-  LineStats lines;
   FragmentStats fragment;
   DepthStats depth;
   RopStats rop;
@@ -90,19 +88,18 @@ class FunctionalPipeline : public PipelineSink {
                      const ClipVertex& provoking, uint8_t edge_mask);
   void draw_line(const ClipVertex& a, const ClipVertex& b, const ClipVertex& provoking);
   void draw_point(const ClipVertex& a);
-  void fill_triangle(const SetupTriangle& t);
-  void write_fragment(const LineFragment& f);  // one fragment of a line or point
+  void rasterize(const SetupTriangle& t);
   void emit_block(const SetupTriangle& t, int x, int y, CoverageMask mask);
   GLenum polygon_mode(bool front) const;
 
   Options options_;
   std::shared_ptr<const RenderState> state_;
-  PixelRect draw_rect_;
+  PixelRect draw_rect_;  // viewport, scissor and surface: where triangles land
+  PixelRect wide_rect_;  // scissor and surface: wide lines and points may leave the viewport
   VertexCore vertex_;
   ClipCore clip_;
   SetupCore setup_;
   RasterCore raster_;
-  LineRaster line_raster_;
   FragmentCore fragment_;
   DepthCore depth_test_;
   RopCore rop_;

@@ -27,10 +27,9 @@ StatTable stat_table(const PipelineStats& s) {
   add("raster.blocks16", s.raster.blocks16, "blocks", "16x16 blocks visited");
   add("raster.blocks4", s.raster.blocks4, "blocks", "4x4 blocks with coverage sent on");
   add("raster.blocks4_partial", s.raster.blocks4_partial, "blocks", "4x4 blocks evaluated per sample");
-  add("raster.fragments", s.raster.fragments, "fragments", "covered samples of triangles");
-  add("raster.lines", s.lines.lines, "lines", "lines rasterized");
-  add("raster.points", s.lines.points, "points", "points rasterized");
-  add("raster.line_point_fragments", s.lines.fragments, "fragments", "fragments of lines and points");
+  add("raster.fragments", s.raster.fragments, "fragments", "covered samples of triangles, lines and points");
+  add("setup.lines_out", s.setup.lines_out, "lines", "lines sent to the rasterizer");
+  add("setup.points_out", s.setup.points_out, "points", "points sent to the rasterizer");
   add("fragment.blocks", s.fragment.blocks, "blocks", "4x4 blocks shaded");
   add("fragment.fragments_shaded", s.fragment.fragments_shaded, "fragments", "fragments whose colour was computed");
   add("depth.tested", s.depth.tested, "fragments", "fragments depth-tested");

@@ -1,5 +1,6 @@
-// Rasterizer core: hierarchical tile traversal of a set-up triangle,
-// producing 4x4 pixel blocks with 16-bit coverage masks.
+// Rasterizer core: hierarchical tile traversal of a set-up primitive
+// (triangle, line parallelogram or point square), producing 4x4 pixel
+// blocks with 16-bit coverage masks.
 //
 // Fidelity note: as Mesa llvmpipe (lp_setup_tri.c, lp_rast_tri.c), the
 // screen is walked in 64x64 tiles, then 16x16 and 4x4 blocks; at each level
@@ -68,7 +69,8 @@ inline CoverageMask RasterCore::rect_mask(const PixelRect& r, int x, int y) {
 
 inline CoverageMask RasterCore::block_mask(const SetupTriangle& t, int x, int y) {
   CoverageMask m = 0xFFFF;
-  for (const EdgeFunction& e : t.edge) {
+  for (int k = 0; k < t.num_edges; ++k) {
+    const EdgeFunction& e = t.edge[k];
     const int64_t e0 = e.at(x, y), sx = e.a * kFixedOne, sy = e.b * kFixedOne;
     CoverageMask em = 0;
     for (int j = 0; j < 4; ++j) {
@@ -83,7 +85,8 @@ inline CoverageMask RasterCore::block_mask(const SetupTriangle& t, int x, int y)
 inline RasterCore::Cover RasterCore::classify(const SetupTriangle& t, int x, int y, int size) {
   bool all_in = true;
   const int64_t span = static_cast<int64_t>(size - 1) * kFixedOne;
-  for (const EdgeFunction& e : t.edge) {
+  for (int k = 0; k < t.num_edges; ++k) {
+    const EdgeFunction& e = t.edge[k];
     const int64_t e0 = e.at(x, y);
     const int64_t hi = e0 + (e.a > 0 ? e.a * span : 0) + (e.b > 0 ? e.b * span : 0);
     if (hi < 0) return Cover::Out;

@@ -18,6 +18,12 @@
 // with fused multiply-adds, so colours and depth match llvmpipe bit for
 // bit (colours perspective-correct through 1/w, depth linear).
 //
+// Lines and points follow MESA_RULES.md sections 9 and 10: a line is one
+// parallelogram whose ends are moved by the diamond-exit rule and snapped
+// rounding half away from zero, its four edges owning samples as a
+// triangle's do; a point is a square of whole pixels around its snapped
+// position.
+//
 // Numeric limits: |window x|, |window y| <= kGuardBandPixels (2^21) after
 // clipping, so snapped coordinates need 30 bits, edge deltas 31 bits and
 // every product in an edge function < 2^61: no overflow in int64.
@@ -55,8 +61,11 @@ struct AttribPlane {
   float a0 = 0, dadx = 0, dady = 0;
 };
 
+// A set-up primitive: a triangle (3 edges), a line's parallelogram (4
+// edges) or a point's pixel square (no edges: its bounds are its coverage).
 struct SetupTriangle {
-  EdgeFunction edge[3];
+  int num_edges = 3;
+  EdgeFunction edge[4];
   PixelRect bounds;  // covered pixels lie inside (bounding box clipped to the draw rect)
   bool front_facing = true;
   bool flat = false;
@@ -74,6 +83,8 @@ struct SetupStats {
   uint64_t out_of_range = 0;  // non-finite or beyond the guard band window position
   uint64_t empty_bounds = 0;  // bounding box outside the draw rectangle
   uint64_t triangles_out = 0;
+  uint64_t lines_in = 0, lines_out = 0;
+  uint64_t points_in = 0, points_out = 0;
 };
 
 class SetupCore {
@@ -87,6 +98,12 @@ class SetupCore {
   // of bounds). `provoking` gives the colour for GL_FLAT shading.
   bool setup(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2,
              const WindowVertex& provoking, SetupTriangle& out);
+  // A line from v1 to v2 of the given width (flat colour: v2's), clipped to
+  // `rect` (the surface and scissor: wide lines may leave the viewport).
+  bool setup_line(const WindowVertex& v1, const WindowVertex& v2, float width, const PixelRect& rect,
+                  SetupTriangle& out);
+  // A point of the given size, a square of whole pixels.
+  bool setup_point(const WindowVertex& v, float size, const PixelRect& rect, SetupTriangle& out);
 
   SetupStats& stats() { return stats_; }
   const SetupStats& stats() const { return stats_; }
