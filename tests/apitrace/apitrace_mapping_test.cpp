@@ -108,6 +108,39 @@ TEST(ApitraceMapping, BlobsBecomeDataBlocks) {
   EXPECT_EQ(reader.fake_calls(), 1u);
 }
 
+// One id per pointer slot: the next blob of a slot replaces its block.
+TEST(ApitraceMapping, EachPointerSlotReusesItsBlockId) {
+  TraceBuilder b;
+  const float a[6] = {1, 2, 3, 4, 5, 6};
+  const auto pointer = [&](const char* name, int k) {
+    if (std::string(name) == "glNormalPointer")
+      b.call(name, {E(kGL_FLOAT), I(0), Blob(a, 4u * static_cast<unsigned>(k))}, true);
+    else
+      b.call(name, {I(2), E(kGL_FLOAT), I(0), Blob(a, 4u * static_cast<unsigned>(k))}, true);
+  };
+  pointer("glVertexPointer", 2);
+  pointer("glVertexPointer", 4);
+  pointer("glNormalPointer", 3);
+  b.call("glClientActiveTexture", {E(0x84C1)});
+  pointer("glTexCoordPointer", 2);
+  b.call("glClientActiveTexture", {E(0x84C0)});
+  pointer("glTexCoordPointer", 2);
+  b.call("glClientActiveTexture", {E(0x84C1)});
+  pointer("glTexCoordPointer", 6);
+  ApitraceReader reader(write_temp(b.file_bytes()));
+  const ReadResult r = read_all(reader);
+  std::vector<uint32_t> ids;
+  std::vector<size_t> counts;
+  for (const Call& c : r.calls)
+    if (c.id == CallId::data) {
+      ids.push_back(c.data_id);
+      counts.push_back(c.data_count());
+    }
+  EXPECT_EQ(ids, (std::vector<uint32_t>{1, 1, 2, 3, 4, 3}));
+  EXPECT_EQ(counts, (std::vector<size_t>{2, 4, 3, 2, 2, 6}));
+  EXPECT_EQ(reader.data_blocks(), 6u);
+}
+
 TEST(ApitraceMapping, QueriesAreDroppedOthersUnmodelled) {
   TraceBuilder b;
   b.call("glXChooseVisual", {Ptr(1), I(0), Arr({I(4), I(0)})});

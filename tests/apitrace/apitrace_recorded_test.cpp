@@ -87,12 +87,11 @@ TEST_P(Recorded, EveryCallIsAccountedFor) {
   EXPECT_EQ(reader->unconvertible_by_name(), NameCounts{});
 }
 
-TEST_P(Recorded, DataReferencesPointToEarlierBlocksOfTheRightSize) {
+TEST_P(Recorded, DataReferencesPointToTheLatestBlockOfTheRightSize) {
   std::map<uint32_t, const Call*> blocks;
   for (const Call& c : result.calls) {
     if (c.id == CallId::data) {
-      EXPECT_EQ(blocks.count(c.data_id), 0u) << "data id reused";
-      blocks[c.data_id] = &c;
+      blocks[c.data_id] = &c;  // a block replaces the previous one of its id
       continue;
     }
     for (size_t k = 0; k < c.argc; ++k) {

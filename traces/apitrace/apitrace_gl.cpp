@@ -189,6 +189,21 @@ uint64_t GlMapper::drawable_of(const RawCall& raw) {
   return is_number(*d) ? static_cast<uint64_t>(to_int(*d)) : 0;
 }
 
+uint32_t GlMapper::slot_id(CallId id, size_t arg) {
+  const uint64_t unit = id == CallId::glTexCoordPointer ? client_texture_unit_ : 0;
+  const uint64_t key = (static_cast<uint64_t>(id) << 40) | (static_cast<uint64_t>(arg) << 32) | unit;
+  return slots_.try_emplace(key, static_cast<uint32_t>(slots_.size() + 1)).first->second;
+}
+
+void GlMapper::observe_unmodelled(const RawCall& raw) {
+  const std::string_view name = raw.sig->name;
+  if (name != "glClientActiveTexture" && name != "glClientActiveTextureARB") return;
+  const Value* unit = raw.arg(0);
+  constexpr int64_t kTexture0 = 0x84C0, kMaxUnits = 32;  // GL_TEXTURE0
+  if (unit && is_number(*unit) && to_int(*unit) >= kTexture0 && to_int(*unit) < kTexture0 + kMaxUnits)
+    client_texture_unit_ = static_cast<uint32_t>(to_int(*unit) - kTexture0);
+}
+
 Outcome GlMapper::convert(const RawCall& raw, std::vector<Call>& out) {
   const GlRule& r = rule(raw);
   switch (r.cls) {
@@ -198,16 +213,17 @@ Outcome GlMapper::convert(const RawCall& raw, std::vector<Call>& out) {
     case GlClass::Dropped: return Outcome::Dropped;
     case GlClass::Unmodelled: break;
   }
+  observe_unmodelled(raw);
   return Outcome::NotInTable;
 }
 
 Outcome GlMapper::convert_modelled(const RawCall& raw, CallId id, std::vector<Call>& out) {
   const size_t out_mark = out.size();
-  const uint32_t data_mark = next_data_id_;
+  const uint64_t blocks_mark = data_blocks_;
   const uint64_t bytes_mark = data_bytes_;
   const auto reject = [&](Outcome why) {
     out.resize(out_mark);
-    next_data_id_ = data_mark;
+    data_blocks_ = blocks_mark;
     data_bytes_ = bytes_mark;
     return why;
   };
@@ -255,22 +271,24 @@ Outcome GlMapper::convert_modelled(const RawCall& raw, CallId id, std::vector<Ca
         call.push(Arg::make_ref({0, 0}));
         continue;
       }
+      const uint32_t block_id = slot_id(id, call.argc);
       Call data;
       if (v->type == VType::Blob || v->type == VType::String) {
         if (v->count % elem_size(elem) != 0) elem = ElemType::U8;
-        data = make_data(next_data_id_, elem, raw.bytes.data() + v->first, v->count);
+        data = make_data(block_id, elem, raw.bytes.data() + v->first, v->count);
       } else if (v->type == VType::Array) {
         std::vector<const Value*> items;
         if (!collect_leaves(raw, *v, items)) return reject(Outcome::ArgumentShape);
         std::vector<uint8_t> bytes;
         for (const Value* item : items) encode(elem, *item, bytes);
-        data = make_data(next_data_id_, elem, bytes.data(), bytes.size());
+        data = make_data(block_id, elem, bytes.data(), bytes.size());
       } else {
         return reject(Outcome::UnresolvedPointer);
       }
       data.source_pos = raw.offset;
       data_bytes_ += data.data.size();
-      call.push(Arg::make_ref({next_data_id_++, 0}));
+      ++data_blocks_;
+      call.push(Arg::make_ref({block_id, 0}));
       out.push_back(std::move(data));
       continue;
     }

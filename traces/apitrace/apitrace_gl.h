@@ -1,12 +1,22 @@
 // Turns one apitrace call into gfxsim calls (see apitrace_reader.h for the
 // rules). A GL call of calls.def takes its arguments from apitrace's values
 // in order, arrays flattened, typed by the call's signature letters; client
-// memory that apitrace recorded as a blob becomes a `data` block with a fresh
-// id referenced as @ID+0. Window-system calls are classified for the reader,
-// which owns the window-size logic.
+// memory that apitrace recorded as a blob becomes a `data` block referenced
+// as @ID+0. Window-system calls are classified for the reader, which owns the
+// window-size logic.
+//
+// Data block ids: one id per pointer slot (call and argument; for
+// glTexCoordPointer also the client active texture unit), reused by every
+// blob of that slot. A block replaces the previous one of its id
+// (traces/FORMAT.md), and the pointer state that referred to the old block
+// is replaced by the same call, so a consumer that keeps blocks by id needs
+// memory for the live blocks only, however long the trace. (Display lists
+// need no old blocks either: GL dereferences client arrays when a draw is
+// compiled, and gl*Pointer calls are not compiled.)
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string_view>
 #include <vector>
 
@@ -50,9 +60,11 @@ class GlMapper {
   const GlRule& rule(const RawCall& raw);
   // MakeCurrent: whether a context is bound, and the drawable's handle.
   bool binds_context(const RawCall& raw);
+  // Watches glClientActiveTexture, which picks glTexCoordPointer's slot.
+  void observe_unmodelled(const RawCall& raw);
   uint64_t drawable_of(const RawCall& raw);
 
-  uint64_t data_blocks() const { return next_data_id_ - 1; }
+  uint64_t data_blocks() const { return data_blocks_; }
   uint64_t data_bytes() const { return data_bytes_; }
 
  private:
@@ -60,8 +72,12 @@ class GlMapper {
 
   std::vector<GlRule> rules_;       // by function signature id
   std::vector<uint8_t> have_rule_;
+  uint32_t slot_id(CallId id, size_t arg);
+
   std::vector<const Value*> leaves_;
-  uint32_t next_data_id_ = 1;
+  std::map<uint64_t, uint32_t> slots_;
+  uint32_t client_texture_unit_ = 0;
+  uint64_t data_blocks_ = 0;
   uint64_t data_bytes_ = 0;
 };
 

@@ -9,9 +9,11 @@
 //   converted to the signature letter's type.
 // - Client memory recorded as a blob (the fake gl*Pointer calls apitrace
 //   emits before each draw from user arrays, glDrawElements indices,
-//   glCallLists names, glTexImage2D pixels) becomes a `data` block with a
-//   fresh id, element type from the call's GL type argument, and the pointer
-//   argument @ID+0. A null pointer stays null.
+//   glCallLists names, glTexImage2D pixels) becomes a `data` block just
+//   before the call, element type from the call's GL type argument, and the
+//   pointer argument @ID+0. Each pointer slot keeps one id, and its next blob
+//   replaces the block (apitrace_gl.h says why that is safe): memory stays
+//   flat for the consumer too. A null pointer stays null.
 // - glXMakeCurrent / glXMakeContextCurrent / eglMakeCurrent (and the wgl/CGL
 //   equivalents) binding a drawable: `window W H` with the drawable's size.
 //   apitrace does not record window sizes; glretrace sizes each drawable
