@@ -52,6 +52,27 @@ TEST(TraceRoundTrip, BinaryToTextToBinaryIsByteIdentical) {
   EXPECT_EQ(to_binary(read_all(dir.file("b.gtr"))), binary);
 }
 
+// Traces several times the 1 MiB read buffer: tokens, records and data
+// blocks that straddle a refill must read the same as any other.
+TEST(TraceRoundTrip, LargeTracesCrossTheReadBuffer) {
+  TempDir dir;
+  std::vector<Call> calls;
+  const auto edge = every_call_trace();
+  std::vector<float> big(700000);  // 2.8 MB: wider than the buffer
+  for (size_t k = 0; k < big.size(); ++k) big[k] = static_cast<float>(k) * 0.37f - 1000.0f;
+  for (int copy = 0; copy < 12; ++copy) {
+    calls.insert(calls.end(), edge.begin(), edge.end());
+    if (copy % 4 == 1) calls.push_back(make_data(20 + copy, ElemType::F32, big.data(), big.size() * sizeof(float)));
+  }
+  const std::string text = to_text(calls), binary = to_binary(calls);
+  ASSERT_GT(text.size(), 3u << 20);
+  ASSERT_GT(binary.size(), 3u << 20);
+  write_file(dir.file("big.gtr"), text);
+  write_file(dir.file("big.gtrb"), binary);
+  expect_same_calls(read_all(dir.file("big.gtr")), calls);
+  expect_same_calls(read_all(dir.file("big.gtrb")), calls);
+}
+
 TEST(TraceRoundTrip, SourcePositionIsLineOrOffset) {
   TempDir dir;
   write_file(dir.file("a.gtr"), "gfxtrace 1\n\n# c\nglFlush\nglFinish\n");
