@@ -33,7 +33,8 @@ constexpr CallId kRendererCalls[] = {
     CallId::glDrawArrays,     CallId::glDrawElements,    CallId::glDrawRangeElements,
     CallId::glArrayElement,   CallId::glCallList,        CallId::glCallLists,
     CallId::glTexImage2D,     CallId::glEnableClientState, CallId::glDisableClientState,
-    CallId::glEnable,         CallId::glDisable,
+    CallId::glEnable,         CallId::glDisable,           CallId::glNewList,
+    CallId::glEndList,
 };
 
 constexpr bool is_renderer_call(CallId id) {

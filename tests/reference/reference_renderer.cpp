@@ -95,6 +95,7 @@ bool ReferenceRenderer::execute(const Call& c, bool borrow_data) {
       throw ReplayError(fmt::format("{} before the first window (GL needs a frame buffer)",
                                     trace::call_info(c.id).name));
     make_current();
+    if (compiling_list_) track_list_compile(c);
     if (GlHandler h = generic_gl_handler(c.id))
       h(c);
     else
@@ -123,6 +124,10 @@ void ReferenceRenderer::on_window(const Call& c) {
   buffer_ = std::move(buffer);  // the heap block moves with it: the pointer GL holds stays valid
   width_ = int(w);
   height_ = int(h);
+  if (gl_renderer_.empty()) {
+    const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    gl_renderer_ = name ? name : "";
+  }
 }
 
 Image ReferenceRenderer::frame() const {
@@ -130,11 +135,26 @@ Image ReferenceRenderer::frame() const {
   return image_from_bottom_up(uint32_t(width_), uint32_t(height_), buffer_.data());
 }
 
-std::string ReferenceRenderer::gl_renderer() const {
-  if (!has_window()) return {};
-  const_cast<ReferenceRenderer*>(this)->make_current();
-  const auto* s = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  return s ? s : "";
+std::string ReferenceRenderer::gl_renderer() const { return gl_renderer_; }
+
+// glEndList is refused when the list both calls other lists and leaves a
+// glBegin open: Mesa 22.3's display-list compiler crashes on that (found by
+// fuzzing; e.g. glNewList 1 GL_COMPILE, glCallList 2, glBegin GL_TRIANGLES,
+// glEndList). Lists that only span a glBegin/glEnd pair are kept, as GL allows.
+void ReferenceRenderer::track_list_compile(const Call& c) {
+  switch (c.id) {
+    case CallId::glCallList: list_calls_lists_ = true; break;
+    case CallId::glCallLists: list_calls_lists_ = list_calls_lists_ || c.args[0].as_int() > 0; break;
+    case CallId::glBegin: list_begin_open_ = list_begin_open_ || c.args[0].as_enum() <= 0xE; break;
+    case CallId::glEnd: list_begin_open_ = false; break;
+    case CallId::glEndList:
+      if (list_calls_lists_ && list_begin_open_)
+        throw ReplayError(
+            "glEndList: this display list calls other lists and leaves a glBegin open; Mesa 22.3 "
+            "crashes compiling that, so the reference refuses the trace");
+      break;
+    default: break;
+  }
 }
 
 void ReferenceRenderer::run_renderer_call(const Call& c) {
@@ -172,7 +192,11 @@ void ReferenceRenderer::run_renderer_call(const Call& c) {
     case CallId::glDrawArrays: {
       const int64_t first = c.args[1].as_int(), count = c.args[2].as_int();
       sync_arrays(nullptr);
-      if (first >= 0 && count > 0) check_enabled_arrays(first, first + count - 1);
+      if (count > 0) {
+        // Mesa does not refuse a negative first: it would read before the arrays.
+        if (first < 0) throw ReplayError(fmt::format("glDrawArrays: first {} is negative", first));
+        check_enabled_arrays(first, first + count - 1);
+      }
       glDrawArrays(as_enum(c, 0), GLint(first), GLsizei(count));
       return;
     }
@@ -181,11 +205,30 @@ void ReferenceRenderer::run_renderer_call(const Call& c) {
     case CallId::glArrayElement: {
       const int64_t i = c.args[0].as_int();
       sync_arrays(nullptr);
-      if (i >= 0) check_enabled_arrays(i, i);
+      // Mesa reads element i whatever its sign (a negative one crashes it).
+      if (i < 0) throw ReplayError(fmt::format("glArrayElement: index {} is negative", i));
+      check_enabled_arrays(i, i);
       glArrayElement(GLint(i));
       return;
     }
     case CallId::glTexImage2D: tex_image_2d(c); return;
+    case CallId::glNewList: {
+      glNewList(GLuint(c.args[0].u), as_enum(c, 1));
+      // GL tells whether the list was opened (not between glBegin and glEnd,
+      // not nested, a valid name and mode).
+      const GLint index = get_integer(GL_LIST_INDEX);
+      if (index != kUnset && index != 0 && !compiling_list_) {
+        compiling_list_ = true;
+        list_calls_lists_ = list_begin_open_ = false;
+      }
+      return;
+    }
+    case CallId::glEndList: {
+      glEndList();
+      const GLint index = get_integer(GL_LIST_INDEX);
+      if (index == 0) compiling_list_ = list_calls_lists_ = list_begin_open_ = false;
+      return;
+    }
     default:
       throw ReplayError(fmt::format("{}: the reference has no handler for this call",
                                     trace::call_info(c.id).name));

@@ -73,6 +73,7 @@ class ReferenceRenderer {
   void draw_elements(const trace::Call& c, bool ranged);
   void call_lists(const trace::Call& c);
   void tex_image_2d(const trace::Call& c);
+  void track_list_compile(const trace::Call& c);
   [[noreturn]] void fail(const trace::Call& c, const std::string& what) const;
 
   TraceSource source_;
@@ -84,6 +85,12 @@ class ReferenceRenderer {
   std::array<ClientArray, kArrayKinds> arrays_{};
   bool other_array_enabled_ = false;  // edge flag, index, fog or secondary colour
   bool lists_may_change_arrays_ = false;
+  // Display list being compiled (GL_LIST_INDEX != 0): whether it calls
+  // other lists and leaves a glBegin open, a mix Mesa 22.3 crashes on.
+  bool compiling_list_ = false;
+  bool list_calls_lists_ = false;
+  bool list_begin_open_ = false;
+  std::string gl_renderer_;
 };
 
 }  // namespace gfx::ref

@@ -55,6 +55,15 @@ size_t count(const Image& im, std::array<uint8_t, 4> rgba) {
 constexpr std::array<uint8_t, 4> kRed{255, 0, 0, 255}, kGreen{0, 255, 0, 255}, kBlue{0, 0, 255, 255},
     kBlack{0, 0, 0, 255};
 
+void expect_trace_error(ReferenceRenderer& r, const Call& c, const std::string& what) {
+  try {
+    r.execute(c);
+    ADD_FAILURE() << "no error, expected: " << what;
+  } catch (const gfx::trace::TraceError& e) {
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
 TEST(ReferenceRenderer, PinsLlvmpipeUnlessTheUserChose) {
   const char* user = std::getenv("GALLIUM_DRIVER");
   Scene s;
@@ -177,6 +186,24 @@ TEST(ReferenceRenderer, DisplayListsPassThrough) {
   EXPECT_EQ(count(s.frames[1], kBlue), 64u);
 }
 
+TEST(ReferenceRenderer, ListsSpanningBeginEndAreKeptButTheMesaCrashIsRefused) {
+  // A list may hold a glBegin whose glEnd comes later, as GL allows.
+  Scene s;
+  s.run({window(8, 8), make_call(CallId::glNewList, {1, GL_COMPILE}), make_call(CallId::glBegin, {GL_QUADS}),
+         make_call(CallId::glVertex2f, {-1, -1}), make_call(CallId::glVertex2f, {1, -1}), make_call(CallId::glEndList),
+         clear_to(0, 0, 0), clear(), color(0, 1, 0), make_call(CallId::glCallList, {1}),
+         make_call(CallId::glVertex2f, {1, 1}), make_call(CallId::glVertex2f, {-1, 1}), make_call(CallId::glEnd),
+         present()});
+  EXPECT_EQ(count(s.frames.at(0), kGreen), 64u);
+  // Calling another list and leaving glBegin open crashes Mesa 22.3.
+  ReferenceRenderer r;
+  r.execute(window(8, 8));
+  r.execute(make_call(CallId::glNewList, {2, GL_COMPILE}));
+  r.execute(make_call(CallId::glCallList, {7}));
+  r.execute(make_call(CallId::glBegin, {GL_TRIANGLES}));
+  expect_trace_error(r, make_call(CallId::glEndList), "Mesa 22.3 crashes");
+}
+
 TEST(ReferenceRenderer, SecondWindowOfAnotherSizeMakesANewBuffer) {
   Scene s;
   s.run({window(8, 8), clear_to(1, 0, 0), clear(), present(), window(20, 4), clear(), present()});
@@ -186,15 +213,6 @@ TEST(ReferenceRenderer, SecondWindowOfAnotherSizeMakesANewBuffer) {
   // The viewport keeps the first window's size (GL does not resize it), but
   // glClear ignores the viewport and clears the whole new buffer.
   EXPECT_EQ(count(s.frames[1], kRed), 80u);
-}
-
-void expect_trace_error(ReferenceRenderer& r, const Call& c, const std::string& what) {
-  try {
-    r.execute(c);
-    ADD_FAILURE() << "no error, expected: " << what;
-  } catch (const gfx::trace::TraceError& e) {
-    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-  }
 }
 
 TEST(ReferenceRenderer, BadCallsAreTraceErrors) {
@@ -211,6 +229,9 @@ TEST(ReferenceRenderer, BadCallsAreTraceErrors) {
   r.execute(make_call(CallId::glEnableClientState, {GL_VERTEX_ARRAY}));
   expect_trace_error(r, make_call(CallId::glDrawArrays, {GL_TRIANGLES, 1, 3}), "data block 1");
   EXPECT_NO_THROW(r.execute(make_call(CallId::glDrawArrays, {GL_TRIANGLES, 0, 3})));
+  // Mesa reads before the array for these instead of refusing them.
+  expect_trace_error(r, make_call(CallId::glDrawArrays, {GL_TRIANGLES, -1, 3}), "first -1 is negative");
+  expect_trace_error(r, make_call(CallId::glArrayElement, {-2}), "index -2 is negative");
   const uint16_t idx[] = {0, 1, 3};
   r.execute(make_data(2, ElemType::U16, idx, sizeof idx));
   expect_trace_error(r, make_call(CallId::glDrawElements, {GL_TRIANGLES, 3, GL_UNSIGNED_SHORT, 2}),
