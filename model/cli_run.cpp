@@ -38,6 +38,7 @@ struct RunArgs {
   std::string trace, out, config_file, frames;
   std::vector<std::string> sets;
   bool quiet = false;
+  bool no_frames = false;
 };
 
 int run(const RunArgs& a) {
@@ -45,6 +46,7 @@ int run(const RunArgs& a) {
   o.trace_path = a.trace;
   o.out_dir = a.out;
   o.quiet = a.quiet;
+  o.write_frames = !a.no_frames;
   if (!a.frames.empty() && !parse_frames(a.frames, o.first_frame, o.last_frame)) {
     std::cerr << fmt::format("gfxsim run: error: --frames {}: expected A-B, A- or A (frame numbers from 0, A <= B)\n",
                              a.frames);
@@ -105,6 +107,7 @@ void add_run_command(CLI::App& app, int& status) {
   cmd->add_option("--config", args->config_file, "TOML configuration file");
   cmd->add_option("--set", args->sets, "override one key: unit.key=value (repeatable)");
   cmd->add_option("--frames", args->frames, "frames to write: A-B, A- or A (from 0)");
+  cmd->add_flag("--no-frames", args->no_frames, "write the report only, no PNG frames");
   cmd->add_flag("--quiet,-q", args->quiet, "no progress, warnings or summary");
   cmd->callback([args, &status] { status = run(*args); });
 }

@@ -74,12 +74,21 @@ void FunctionalPipeline::clear(const ClearCommand& c) {
   if ((c.mask & GL_COLOR_BUFFER_BIT) && (cm[0] || cm[1] || cm[2] || cm[3])) {
     const uint8_t v[4] = {float_to_unorm8(c.color.x), float_to_unorm8(c.color.y),
                           float_to_unorm8(c.color.z), float_to_unorm8(c.color.w)};
-    for (int y = r.y0; y < r.y1; ++y)
-      for (int x = r.x0; x < r.x1; ++x) {
-        uint8_t* p = color_.pixel(x, y);
-        for (int i = 0; i < 4; ++i)
-          if (cm[i]) p[i] = v[i];
+    if (cm[0] && cm[1] && cm[2] && cm[3]) {
+      uint32_t packed;
+      std::memcpy(&packed, v, 4);
+      for (int y = r.y0; y < r.y1; ++y) {
+        uint8_t* row = color_.pixel(r.x0, y);
+        for (int x = 0; x < r.x1 - r.x0; ++x) std::memcpy(row + 4 * x, &packed, 4);
       }
+    } else {
+      for (int y = r.y0; y < r.y1; ++y)
+        for (int x = r.x0; x < r.x1; ++x) {
+          uint8_t* p = color_.pixel(x, y);
+          for (int i = 0; i < 4; ++i)
+            if (cm[i]) p[i] = v[i];
+        }
+    }
     cstats_.color_pixels += static_cast<uint64_t>(r.x1 - r.x0) * (r.y1 - r.y0);
   }
   if ((c.mask & GL_DEPTH_BUFFER_BIT) && s.depth.write_mask) {

@@ -1,5 +1,7 @@
 #include "fragment_core.h"
 
+#include <cstring>
+
 #include "common/cpu.h"
 #include "common/unorm.h"
 
@@ -57,11 +59,9 @@ void FragmentCore::compute_depth(const SetupTriangle& t, FragmentBlock& b) const
 void FragmentCore::shade(const SetupTriangle& t, FragmentBlock& b) {
   ++stats_.blocks;
   stats_.fragments_shaded += popcount16(b.mask);
+  b.uniform = t.flat;
   if (t.flat) {
-    uint8_t c[4];
-    for (int i = 0; i < 4; ++i) c[i] = float_to_unorm8(t.flat_color[i]);
-    for (int k = 0; k < 16; ++k)
-      for (int i = 0; i < 4; ++i) b.rgba[k][i] = c[i];
+    std::memcpy(b.rgba[0], t.flat_rgba, 4);
     return;
   }
   if (fused_)

@@ -22,6 +22,7 @@ namespace gfx {
 struct FragmentBlock {
   int x = 0, y = 0;
   CoverageMask mask = 0;
+  bool uniform = false;  // every pixel has the colour rgba[0] (flat shading)
   uint32_t depth[16];
   uint8_t rgba[16][4];
 };

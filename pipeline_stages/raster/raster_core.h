@@ -53,9 +53,17 @@ class RasterCore {
   RasterStats stats_;
 };
 
-inline int popcount16(CoverageMask m) { return __builtin_popcount(m); }
+// Portable SWAR popcount: without -mpopcnt __builtin_popcount is a libgcc call.
+inline int popcount16(CoverageMask m) {
+  uint32_t v = m;
+  v = v - ((v >> 1) & 0x5555u);
+  v = (v & 0x3333u) + ((v >> 2) & 0x3333u);
+  v = (v + (v >> 4)) & 0x0F0Fu;
+  return static_cast<int>((v + (v >> 8)) & 0x1Fu);
+}
 
 inline CoverageMask RasterCore::rect_mask(const PixelRect& r, int x, int y) {
+  if (x >= r.x0 && x + 4 <= r.x1 && y >= r.y0 && y + 4 <= r.y1) return 0xFFFF;
   CoverageMask cols = 0, rows = 0;
   for (int i = 0; i < 4; ++i) {
     if (x + i >= r.x0 && x + i < r.x1) cols |= 1u << i;

@@ -1,6 +1,7 @@
 #include "rop_core.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include "common/unorm.h"
 #include "raster/raster_core.h"
@@ -44,6 +45,7 @@ void RopCore::set_state(const BlendState& s) {
   const bool blend_reads = s.enabled && (s.dst != GL_ZERO || uses_destination(s.src) ||
                                          s.equation == GL_MIN || s.equation == GL_MAX);
   reads_dst_ = blend_reads || !all_channels;
+  plain_ = !s.enabled && all_channels;
   for (int i = 0; i < 4; ++i) constant_[i] = float_to_unorm8(s.constant[i]);
 }
 
@@ -69,16 +71,45 @@ void RopCore::blend(const uint8_t* s, uint8_t* d) const {
 }
 
 void RopCore::write(const FragmentBlock& b, const ColorSurface& surface) {
+  stats_.pixels_written += popcount16(b.mask);
+  if (!plain_) {
+    if (state_.enabled) stats_.pixels_blended += popcount16(b.mask);
+    return write_masked(b, surface);
+  }
+  // Whole 32-bit pixels; a fully covered row of the block is one 16-byte store.
+  for (int row = 0; row < 4; ++row) {
+    const unsigned m = (b.mask >> (4 * row)) & 0xFu;
+    if (m == 0) continue;
+    uint8_t* d = surface.pixel(b.x, b.y + row);
+    if (b.uniform) {
+      uint32_t c;
+      std::memcpy(&c, b.rgba[0], 4);
+      if (m == 0xFu) {
+        const uint32_t quad[4] = {c, c, c, c};
+        std::memcpy(d, quad, 16);
+        continue;
+      }
+      for (int i = 0; i < 4; ++i)
+        if (m & (1u << i)) std::memcpy(d + 4 * i, &c, 4);
+    } else if (m == 0xFu) {
+      std::memcpy(d, b.rgba[4 * row], 16);
+    } else {
+      for (int i = 0; i < 4; ++i)
+        if (m & (1u << i)) std::memcpy(d + 4 * i, b.rgba[4 * row + i], 4);
+    }
+  }
+}
+
+void RopCore::write_masked(const FragmentBlock& b, const ColorSurface& surface) const {
   for (int k = 0; k < 16; ++k) {
     if (!(b.mask & (1u << k))) continue;
     uint8_t* d = surface.pixel(b.x + (k & 3), b.y + (k >> 2));
-    ++stats_.pixels_written;
+    const uint8_t* s = b.rgba[b.uniform ? 0 : k];
     if (state_.enabled) {
-      ++stats_.pixels_blended;
-      blend(b.rgba[k], d);
+      blend(s, d);
     } else {
       for (int i = 0; i < 4; ++i)
-        if (state_.color_mask[i]) d[i] = b.rgba[k][i];
+        if (state_.color_mask[i]) d[i] = s[i];
     }
   }
 }

@@ -30,8 +30,10 @@ class RopCore {
 
  private:
   void blend(const uint8_t* src, uint8_t* dst) const;
+  void write_masked(const FragmentBlock& b, const ColorSurface& surface) const;
   BlendState state_;
   bool reads_dst_ = false;
+  bool plain_ = true;  // no blending, every channel written: whole-pixel stores
   uint8_t constant_[4] = {0, 0, 0, 0};
   RopStats stats_;
 };

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/unorm.h"
+
 namespace gfx {
 namespace {
 
@@ -49,6 +51,10 @@ struct LinePlane {
     return p;
   }
 };
+
+void set_flat_rgba(SetupTriangle& t) {
+  for (int i = 0; i < 4; ++i) t.flat_rgba[i] = float_to_unorm8(t.flat_color[i]);
+}
 
 }  // namespace
 
@@ -122,6 +128,7 @@ bool SetupCore::setup(const WindowVertex& w0, const WindowVertex& w1, const Wind
     for (int ch = 0; ch < 4; ++ch)
       out.color_over_w[ch] = plane(color(a)[ch] * a.inv_w, color(bv)[ch] * bv.inv_w, color(cv)[ch] * cv.inv_w);
   }
+  if (out.flat) set_flat_rgba(out);
   ++stats_.triangles_out;
   return true;
 }
@@ -243,6 +250,7 @@ bool SetupCore::setup_line(const WindowVertex& v1, const WindowVertex& v2, float
     for (int c = 0; c < 4; ++c)
       out.color_over_w[c] = plane(v1.front_color[c] * v1.inv_w, v2.front_color[c] * v2.inv_w);
   }
+  if (out.flat) set_flat_rgba(out);
   ++stats_.lines_out;
   return true;
 }
@@ -283,6 +291,7 @@ bool SetupCore::setup_point(const WindowVertex& v, float size, const PixelRect& 
   out.z = {v.z, 0.0f, 0.0f};
   out.flat = true;
   out.flat_color = v.front_color;
+  set_flat_rgba(out);
   ++stats_.points_out;
   return true;
 }

@@ -70,6 +70,7 @@ struct SetupTriangle {
   bool front_facing = true;
   bool flat = false;
   Vec4 flat_color;
+  uint8_t flat_rgba[4] = {0, 0, 0, 0};  // flat_color as the colour buffer stores it
   AttribPlane z;
   AttribPlane inv_w;
   AttribPlane color_over_w[4];  // smooth shading: colour / w
