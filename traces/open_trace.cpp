@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "apitrace/apitrace_reader.h"
 #include "number_text.h"
 #include "trace_format.h"
 #include "trace_readers.h"
@@ -74,14 +75,14 @@ std::unique_ptr<TraceReader> open_trace(const std::string& path) {
         "or binary starting with 'GTRB')", path));
   if (starts_with_magic(head, n, kTextMagic)) return make_text_reader(std::move(src));
   if (starts_with_magic(head, n, kBinaryMagicView)) return make_binary_reader(std::move(src));
-  // HOOK(apitrace): once traces/apitrace/ provides
-  //   std::unique_ptr<TraceReader> open_apitrace(const std::string& path);
-  // replace the throw below with:
-  //   src.reset();
-  //   return open_apitrace(path);
+  if (is_apitrace(head, n)) {
+    src.reset();
+    return open_apitrace(path);
+  }
   if (looks_like_apitrace(head, n))
     throw TraceError(fmt::format(
-        "{}: error: this looks like an apitrace file, which this build cannot read yet", path));
+        "{}: error: this looks like a gzip-compressed apitrace file; only snappy-compressed "
+        "recordings (apitrace 3 and later) are read", path));
   const std::string_view shown(reinterpret_cast<const char*>(head), std::min<size_t>(n, 8));
   throw TraceError(fmt::format(
       "{}: error: not a gfxsim trace: it starts with {} (expected 'gfxtrace 1' for the text "
