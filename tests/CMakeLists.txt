@@ -35,7 +35,11 @@ function(gfx_systemc_test name)
 endfunction()
 
 # One folder per area; each adds its own tests.
-foreach(area trace gen reference pipeline model cli golden bench apitrace)
+set(GFX_TEST_AREAS trace gen reference pipeline model cli golden apitrace)
+if(GFXSIM_BUILD_BENCH)
+  list(APPEND GFX_TEST_AREAS bench)
+endif()
+foreach(area ${GFX_TEST_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
