@@ -10,6 +10,9 @@
 #include <fmt/format.h>
 #include <memory>
 #include <nlohmann/json.hpp>
+
+#include "config.h"
+#include "triangle_sizes.h"
 #include <string>
 
 #include "cli.h"
@@ -170,6 +173,41 @@ void print_info_table(const TraceReader& r, const trace::TraceStats& s) {
   }
 }
 
+// After transformation, clipping and culling: pixel bounding boxes of the
+// triangles that reach the rasterizer.
+nlohmann::ordered_json sizes_json(const TriangleSizes& z) {
+  nlohmann::ordered_json j;
+  j["triangles"] = z.triangles;
+  j["mean_box_pixels"] = z.triangles ? static_cast<double>(z.area_pixels) / z.triangles : 0.0;
+  nlohmann::ordered_json hist = nlohmann::ordered_json::array();
+  for (int b = 0; b < TriangleSizes::kBuckets; ++b)
+    hist.push_back({{"larger_side_px", TriangleSizes::bucket_label(b)}, {"triangles", z.by_larger_side[b]}});
+  j["histogram"] = hist;
+  nlohmann::ordered_json fits = nlohmann::ordered_json::array();
+  for (size_t k = 0; k < TriangleSizes::kBoxes.size(); ++k) {
+    const auto [w, h] = TriangleSizes::kBoxes[k];
+    fits.push_back({{"box", fmt::format("{}x{}", w, h)}, {"triangles", z.fits[k]},
+                    {"share", z.triangles ? static_cast<double>(z.fits[k]) / z.triangles : 0.0}});
+  }
+  j["fits"] = fits;
+  return j;
+}
+
+void print_sizes_table(const TriangleSizes& z) {
+  const double mean = z.triangles ? static_cast<double>(z.area_pixels) / z.triangles : 0.0;
+  fmt::print("\nscreen-space triangle sizes (after transform, clipping and culling): {} triangles, "
+             "mean box {:.1f} px\n", z.triangles, mean);
+  fmt::print("  {:<18} {:>12} {:>8}\n", "larger side (px)", "triangles", "share");
+  for (int b = 0; b < TriangleSizes::kBuckets; ++b)
+    fmt::print("  {:<18} {:>12} {:>7.1f}%\n", TriangleSizes::bucket_label(b), z.by_larger_side[b],
+               z.triangles ? 100.0 * z.by_larger_side[b] / z.triangles : 0.0);
+  fmt::print("  {:<18} {:>12} {:>8}\n", "box fits in", "triangles", "share");
+  for (size_t k = 0; k < TriangleSizes::kBoxes.size(); ++k)
+    fmt::print("  {:<18} {:>12} {:>7.1f}%\n",
+               fmt::format("{}x{}", TriangleSizes::kBoxes[k].first, TriangleSizes::kBoxes[k].second),
+               z.fits[k], z.triangles ? 100.0 * z.fits[k] / z.triangles : 0.0);
+}
+
 int run_info(const InfoOptions& o) {
   try {
     auto reader = trace::open_trace(o.path);
@@ -182,8 +220,16 @@ int run_info(const InfoOptions& o) {
         progress.tick();
       }
     }
-    if (o.json) fmt::print("{}\n", info_json(*reader, stats).dump(2));
-    else print_info_table(*reader, stats);
+    Config defaults;
+    const TriangleSizes sizes = measure_triangle_sizes(o.path, defaults);
+    if (o.json) {
+      auto j = info_json(*reader, stats);
+      j["triangle_sizes"] = sizes_json(sizes);
+      fmt::print("{}\n", j.dump(2));
+    } else {
+      print_info_table(*reader, stats);
+      print_sizes_table(sizes);
+    }
     std::fflush(stdout);
     return std::ferror(stdout) ? kExitFailure : kExitOk;
   } catch (const TraceError& e) {

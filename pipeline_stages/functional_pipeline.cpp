@@ -65,7 +65,7 @@ void FunctionalPipeline::bind_state(const std::shared_ptr<const RenderState>& s)
 }
 
 void FunctionalPipeline::clear(const ClearCommand& c) {
-  if (!color_.valid()) return;
+  if (!color_.valid() || options_.geometry_only) return;
   ++cstats_.clears;
   const RenderState& s = *c.state;
   const PixelRect r = scissor_rect(s.raster, color_.width, color_.height);
@@ -180,6 +180,8 @@ void FunctionalPipeline::draw_triangle(const ClipVertex& a, const ClipVertex& b,
   // Mesa's fan of a clipped polygon: (v[i-1], v[i], v[0]).
   for (int i = 2; i < poly.count; ++i) {
     if (!setup_.setup(w[i - 1], w[i], w[0], prov, t)) continue;
+    if (on_triangle_) on_triangle_(t);
+    if (options_.geometry_only) continue;
     if (fill_only || polygon_mode(t.front_facing) == GL_FILL) {
       rasterize(t);
       continue;
@@ -216,6 +218,7 @@ void FunctionalPipeline::emit_block(const SetupTriangle& t, int x, int y, Covera
 }
 
 void FunctionalPipeline::draw_line(const ClipVertex& a, const ClipVertex& b, const ClipVertex& provoking) {
+  if (options_.geometry_only) return;
   ClipVertex oa, ob;
   if (!clip_.clip_line(a, b, oa, ob)) return;
   WindowVertex wb = clip_.to_window(ob);
@@ -225,7 +228,7 @@ void FunctionalPipeline::draw_line(const ClipVertex& a, const ClipVertex& b, con
 }
 
 void FunctionalPipeline::draw_point(const ClipVertex& a) {
-  if (!clip_.point_visible(a)) return;
+  if (options_.geometry_only || !clip_.point_visible(a)) return;
   SetupTriangle t;
   if (setup_.setup_point(clip_.to_window(a), state_->raster.point_size, wide_rect_, t)) rasterize(t);
 }

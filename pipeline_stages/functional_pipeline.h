@@ -65,11 +65,15 @@ class FunctionalPipeline : public PipelineSink {
   struct Options {
     FillConvention fill = FillConvention::BottomLeft;
     float guard_band = 1.0f;  // 1: clip x/y exactly at the viewport, as Mesa
+    bool geometry_only = false;  // stop after setup: no rasterization (trace statistics)
   };
+  // Called for every triangle that leaves setup, before rasterization.
+  using TriangleObserver = std::function<void(const SetupTriangle&)>;
   FunctionalPipeline() : FunctionalPipeline(Options{}) {}
   explicit FunctionalPipeline(const Options& options);
 
   void set_frame_callback(FrameCallback cb) { on_frame_ = std::move(cb); }
+  void set_triangle_observer(TriangleObserver cb) { on_triangle_ = std::move(cb); }
 
   void resize(int width, int height) override;
   void clear(const ClearCommand& c) override;
@@ -115,6 +119,7 @@ class FunctionalPipeline : public PipelineSink {
   DepthSurface depth_;
   uint64_t frames_ = 0;
   FrameCallback on_frame_;
+  TriangleObserver on_triangle_;
   VertexStats vstats_;
   AssemblyStats astats_;
   ClearStats cstats_;
