@@ -144,6 +144,8 @@ TEST(ApitraceFormat, BadContainers) {
   expect_error(std::string("at\x00\x00\x00\x00", 6), "snappy chunk of length 0");
   expect_error(std::string("at\x10\x00\x00\x00\x01", 7), "file truncated in the snappy chunk at file offset 2");
   expect_error(std::string("at\x03\x00\x00\x00\xff\xff\xff", 9), "corrupt snappy chunk");
+  expect_error(std::string("\x1f\x8b\x08\x00", 4), "a gzip-compressed apitrace trace");
+  expect_error(std::string("\x28\xb5\x2f\xfd", 4), "a zstd-compressed apitrace trace");
 }
 
 TEST(ApitraceFormat, BrokenEventsNameTheirOffset) {

@@ -218,6 +218,15 @@ TEST(ApitraceWindow, ALargerViewportGrowsTheDrawable) {
                                                                   "window 400x300", "glViewport", "glViewport"}));
 }
 
+TEST(ApitraceWindow, TheDrawableStopsAtGfxsimsLargestWindow) {
+  TraceBuilder b;
+  b.call("glXMakeCurrent", {Ptr(0x55), I(5), Ptr(0x77)});
+  b.call("glViewport", {I(100), I(0), I(2000000000), I(100)});
+  b.call("glViewport", {I(9223372036854775807LL), I(9223372036854775807LL), I(5), I(5)});
+  EXPECT_EQ(shape(read_built(b).calls), (std::vector<std::string>{"window 16384x100", "glViewport", "window 16384x16384",
+                                                                  "glViewport"}));
+}
+
 TEST(ApitraceWindow, EachDrawableKeepsItsSize) {
   TraceBuilder b;
   b.call("glXMakeCurrent", {Ptr(0x55), I(5), Ptr(0x77)});

@@ -57,9 +57,19 @@ bool Parser::at_end() {
   return false;
 }
 
-uint8_t Parser::byte() {
-  if (in_.cur == in_.end && at_end()) fail("unexpected end of the trace (file truncated?)");
+uint8_t Parser::byte_slow() {
+  if (at_end()) fail("unexpected end of the trace (file truncated?)");
   return *in_.cur++;
+}
+
+void Parser::read_raw(void* dst, size_t n) {
+  if (static_cast<size_t>(in_.end - in_.cur) >= n) {
+    std::memcpy(dst, in_.cur, n);
+    in_.cur += n;
+    return;
+  }
+  auto* out = static_cast<uint8_t*>(dst);
+  for (size_t k = 0; k < n; ++k) out[k] = byte();
 }
 
 uint64_t Parser::uint() {
@@ -168,7 +178,7 @@ const RawCall* Parser::next() {
     if (at_end()) {
       if (pending_.empty()) return nullptr;
       done_ = std::move(pending_.front());
-      pending_.pop_front();
+      pending_.erase(pending_.begin());
       done_->incomplete = true;
       return done_.get();
     }
@@ -206,7 +216,8 @@ const RawCall* Parser::leave() {
   auto it = std::find_if(pending_.rbegin(), pending_.rend(), [&](const auto& c) { return c->no == no; });
   if (it == pending_.rend()) fail_at(at, fmt::format("leave event for call {}, which was not entered", no));
   done_ = std::move(*it);
-  pending_.erase(std::next(it).base());
+  if (it == pending_.rbegin()) pending_.pop_back();  // the usual case: the call just entered
+  else pending_.erase(std::next(it).base());
   call_details(*done_);
   ++done_->mutable_sig->seen;
   return done_.get();
@@ -362,18 +373,8 @@ uint32_t Parser::value(RawCall& call, int depth) {
       break;
     case VType::SInt: v().i = static_cast<int64_t>(0 - uint()); break;
     case VType::UInt: case VType::Opaque: v().u = uint(); break;
-    case VType::Float: {
-      uint8_t raw[4];
-      for (auto& b : raw) b = byte();
-      std::memcpy(&v().f, raw, 4);
-      break;
-    }
-    case VType::Double: {
-      uint8_t raw[8];
-      for (auto& b : raw) b = byte();
-      std::memcpy(&v().d, raw, 8);
-      break;
-    }
+    case VType::Float: read_raw(&v().f, 4); break;
+    case VType::Double: read_raw(&v().d, 8); break;
     case VType::String: case VType::Blob: bytes(uint()); break;
     case VType::Enum: {
       Value e;

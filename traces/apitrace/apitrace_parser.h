@@ -92,7 +92,9 @@ class Parser {
  private:
   // Bytes.
   bool at_end();
-  uint8_t byte();
+  uint8_t byte() { return in_.cur != in_.end ? *in_.cur++ : byte_slow(); }
+  uint8_t byte_slow();
+  void read_raw(void* dst, size_t n);
   uint64_t uint();
   int64_t sint();
   void read_bytes(std::vector<uint8_t>& out, uint64_t n);
@@ -129,7 +131,7 @@ class Parser {
   std::vector<int64_t> old_enum_values_;            // version < 3
   std::vector<int64_t> struct_members_;             // -1 until defined
 
-  std::deque<std::unique_ptr<RawCall>> pending_;    // entered, not left
+  std::vector<std::unique_ptr<RawCall>> pending_;   // entered, not left
   std::vector<std::unique_ptr<RawCall>> pool_;
   std::unique_ptr<RawCall> done_;                   // the call last returned
   std::vector<uint8_t> scratch_;

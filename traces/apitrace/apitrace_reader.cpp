@@ -1,6 +1,7 @@
 #include "apitrace_reader.h"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "apitrace_gl.h"
 #include "apitrace_parser.h"
@@ -18,6 +19,12 @@ constexpr size_t kMaxHeldCalls = 1u << 16;
 constexpr uint64_t kMaxHeldBytes = 64ull << 20;
 // Bound on remembered drawables (each make-current to a new one adds one).
 constexpr size_t kMaxDrawables = 4096;
+// gfxsim's largest window side (traces/FORMAT.md).
+constexpr int64_t kMaxWindow = 16384;
+
+Call window_call(int64_t w, int64_t h) {
+  return make_call(CallId::window, {static_cast<double>(w), static_cast<double>(h)});
+}
 
 Call unmodelled_call(const std::string& name, uint64_t pos) {
   Call c;
@@ -52,7 +59,9 @@ uint64_t ApitraceReader::data_blocks() const { return mapper_->data_blocks(); }
 uint64_t ApitraceReader::data_bytes() const { return mapper_->data_bytes(); }
 
 bool ApitraceReader::next(Call& out) {
-  while (queue_.empty()) {
+  while (queue_head_ == queue_.size()) {
+    queue_.clear();  // keeps its capacity: no allocation per call
+    queue_head_ = 0;
     if (error_) {
       TraceError e = *error_;
       error_.reset();
@@ -62,8 +71,7 @@ bool ApitraceReader::next(Call& out) {
     if (finished_) return false;
     pump();
   }
-  out = std::move(queue_.front());
-  queue_.pop_front();
+  out = std::move(queue_[queue_head_++]);
   return true;
 }
 
@@ -96,14 +104,17 @@ void ApitraceReader::handle(const RawCall& raw) {
   if (raw.fake) ++fake_calls_;
   if (raw.incomplete) ++incomplete_calls_;
 
-  converted_.clear();
-  const Outcome outcome = mapper_->convert(raw, converted_);
+  std::vector<Call>& dst = sink();
+  const size_t mark = dst.size();
+  const Outcome outcome = mapper_->convert(raw, dst);
   switch (outcome) {
     case Outcome::Emitted:
-      for (Call& c : converted_) {
-        if (c.id == CallId::glViewport) on_viewport(c);
-        emit(std::move(c));
-      }
+      for (size_t k = mark; k < dst.size(); ++k)
+        if (dst[k].id == CallId::glViewport) {
+          on_viewport(dst, k);
+          break;  // (dst may now be another vector; one viewport per call)
+        }
+      after_emit();
       return;
     case Outcome::Dropped:
       ++counts.dropped;
@@ -137,12 +148,14 @@ void ApitraceReader::handle(const RawCall& raw) {
 }
 
 void ApitraceReader::emit(Call&& call) {
-  if (!awaiting_size_) {
-    queue_.push_back(std::move(call));
-    return;
-  }
-  hold_bytes_ += sizeof(Call) + call.data.size();
-  hold_.push_back(std::move(call));
+  sink().push_back(std::move(call));
+  after_emit();
+}
+
+// Held calls are bounded: past the limits the window is resolved as it is.
+void ApitraceReader::after_emit() {
+  if (!awaiting_size_) return;
+  for (; hold_counted_ < hold_.size(); ++hold_counted_) hold_bytes_ += sizeof(Call) + hold_[hold_counted_].data.size();
   if (hold_.size() >= kMaxHeldCalls || hold_bytes_ >= kMaxHeldBytes) resolve_window();
 }
 
@@ -158,22 +171,27 @@ void ApitraceReader::on_make_current(const RawCall& raw) {
   if (drawables_.size() >= kMaxDrawables) drawables_.clear();
   drawables_[drawable] = Size{kDefaultDrawable, kDefaultDrawable};
   awaiting_size_ = true;
-  hold_bytes_ = 0;
 }
 
-// glretrace's rule: the drawable grows to cover every non-empty viewport.
-void ApitraceReader::on_viewport(const Call& vp) {
+// glretrace's rule: the drawable grows to cover every non-empty viewport
+// (up to gfxsim's largest window, which is also llvmpipe's largest viewport).
+void ApitraceReader::on_viewport(std::vector<Call>& dst, size_t at) {
   if (!current_drawable_) return;
-  const int64_t right = vp[0].as_int() + vp[2].as_int();
-  const int64_t top = vp[1].as_int() + vp[3].as_int();
-  if (vp[2].as_int() <= 0 || vp[3].as_int() <= 0 || right <= 0 || top <= 0) return;
+  const Call& vp = dst[at];
+  // GLint range first, so that the sums cannot overflow.
+  const auto gl_int = [](int64_t v) { return std::clamp<int64_t>(v, INT32_MIN, INT32_MAX); };
+  const int64_t w = gl_int(vp[2].as_int()), h = gl_int(vp[3].as_int());
+  const int64_t right = std::min(gl_int(vp[0].as_int()) + std::min(w, kMaxWindow), kMaxWindow);
+  const int64_t top = std::min(gl_int(vp[1].as_int()) + std::min(h, kMaxWindow), kMaxWindow);
+  if (w <= 0 || h <= 0 || right <= 0 || top <= 0) return;
   Size& s = drawables_[*current_drawable_];
   const Size grown{std::max(s.w, right), std::max(s.h, top)};
   s = grown;
   if (awaiting_size_) {
     resolve_window();
   } else if (window_ != grown) {
-    emit_window(grown);
+    window_ = grown;
+    dst.insert(dst.begin() + static_cast<std::ptrdiff_t>(at), window_call(grown.w, grown.h));
   }
 }
 
@@ -188,12 +206,12 @@ void ApitraceReader::resolve_window() {
   for (Call& c : hold_) queue_.push_back(std::move(c));
   hold_.clear();
   hold_bytes_ = 0;
+  hold_counted_ = 0;
 }
 
 void ApitraceReader::emit_window(Size s) {
   window_ = s;
-  const int64_t w = std::min<int64_t>(s.w, INT32_MAX), h = std::min<int64_t>(s.h, INT32_MAX);
-  queue_.push_back(make_call(CallId::window, {static_cast<double>(w), static_cast<double>(h)}));
+  queue_.push_back(window_call(s.w, s.h));
 }
 
 NameCounts ApitraceReader::collect(uint64_t PerName::*field) const {

@@ -39,7 +39,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -105,9 +104,11 @@ class ApitraceReader : public TraceReader {
 
   void pump();
   void handle(const apitrace::RawCall& raw);
+  std::vector<Call>& sink() { return awaiting_size_ ? hold_ : queue_; }
   void emit(Call&& call);
+  void after_emit();
   void on_make_current(const apitrace::RawCall& raw);
-  void on_viewport(const Call& viewport);
+  void on_viewport(std::vector<Call>& dst, size_t at);
   void resolve_window();
   void emit_window(Size s);
   PerName& per_name(uint32_t sig_id);
@@ -116,9 +117,9 @@ class ApitraceReader : public TraceReader {
   std::string path_;
   std::unique_ptr<apitrace::Parser> parser_;
   std::unique_ptr<apitrace::GlMapper> mapper_;
-  std::deque<Call> queue_;      // ready for next()
+  std::vector<Call> queue_;     // ready for next(), from queue_head_ on
+  size_t queue_head_ = 0;
   std::vector<Call> hold_;      // waiting for the window size
-  std::vector<Call> converted_;
   std::vector<PerName> per_sig_;
   std::optional<TraceError> error_;
   bool finished_ = false;
@@ -129,6 +130,7 @@ class ApitraceReader : public TraceReader {
   std::optional<Size> window_;  // last `window` emitted
   bool awaiting_size_ = false;
   uint64_t hold_bytes_ = 0;
+  size_t hold_counted_ = 0;  // hold_[0, hold_counted_) are in hold_bytes_
 
   uint64_t apitrace_calls_ = 0, dropped_calls_ = 0, unmodelled_calls_ = 0;
   uint64_t fake_calls_ = 0, incomplete_calls_ = 0;

@@ -53,6 +53,12 @@ SnappyStream::SnappyStream(const std::string& path) : path_(path) {
   uint8_t magic[2] = {0, 0};
   const size_t got = std::fread(magic, 1, 2, file_);
   file_pos_ = got;
+  if (got == 2 && magic[0] == 0x1f && magic[1] == 0x8b)
+    fail_at_file_offset(0, "a gzip-compressed apitrace trace: only snappy-compressed ones are read; "
+                           "convert it with `apitrace repack IN OUT`");
+  if (got == 2 && magic[0] == 0x28 && magic[1] == 0xb5)
+    fail_at_file_offset(0, "a zstd-compressed apitrace trace: only snappy-compressed ones are read; "
+                           "convert it with `apitrace repack IN OUT`");
   if (got < 2 || magic[0] != 'a' || magic[1] != 't')
     fail_at_file_offset(0, "not an apitrace snappy trace (expected the bytes \"at\")");
 }
