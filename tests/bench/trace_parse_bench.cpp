@@ -1,7 +1,7 @@
 // Parse speed of the trace readers on a 1M-triangle trace in two shapes
 // (immediate mode: glBegin/glColor3ub/glVertex3f; client arrays: data blocks
 // and one glDrawElements), each in text and binary. Reports MB/s
-// (bytes_per_second), calls/s, and the process's peak RSS after parsing, to
+// (bytes_per_second), calls/s, data block values/s, and the process's peak RSS after parsing, to
 // show that memory stays flat: the traces are generated in a child process,
 // so the peak is the readers' alone.
 #include <benchmark/benchmark.h>
@@ -121,14 +121,18 @@ void BM_Parse(benchmark::State& state, const char* name) {
   const std::string path = traces().path(name);
   const auto size = fs::file_size(path);
   Call call;
-  uint64_t calls = 0;
+  uint64_t calls = 0, values = 0;
   for (auto _ : state) {
     auto reader = gfx::trace::open_trace(path);
-    while (reader->next(call)) ++calls;
+    while (reader->next(call)) {
+      ++calls;
+      if (call.id == CallId::data) values += call.data_count();
+    }
     benchmark::DoNotOptimize(call);
   }
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * size));
   state.counters["calls/s"] = benchmark::Counter(static_cast<double>(calls), benchmark::Counter::kIsRate);
+  state.counters["data_values/s"] = benchmark::Counter(static_cast<double>(values), benchmark::Counter::kIsRate);
   state.counters["file_MiB"] = static_cast<double>(size) / (1 << 20);
   state.counters["peak_rss_MiB"] = peak_rss_mib();
 }
