@@ -18,6 +18,7 @@ int sc_main(int argc, char* argv[]) {
   gfx::cli::add_run_command(app, status);
   gfx::cli::add_trace_command(app, status);
   gfx::cli::add_gen_command(app, status);
+  gfx::cli::add_config_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
