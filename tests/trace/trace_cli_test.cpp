@@ -58,6 +58,9 @@ class TraceCli : public ::testing::Test {
            "glCallList 1\n"
            "present\n"
            "data 1 u16 6\n  0 1 2 2 1 3\n"
+           "data 2 f32 8\n  0 0 1 0 0 1 1 1\n"
+           "glEnableClientState GL_VERTEX_ARRAY\n"
+           "glVertexPointer 2 GL_FLOAT 0 @2\n"
            "glDrawElements GL_TRIANGLES 6 GL_UNSIGNED_SHORT @1\n"
            "glCallList 1\n"
            "unmodelled glXSwapBuffers\n"
@@ -91,7 +94,7 @@ TEST_F(TraceCli, InfoJson) {
   EXPECT_EQ(j["vertices"], 17);
   EXPECT_EQ(j["calls_by_name"][0]["name"], "glVertex2f");
   EXPECT_EQ(j["calls_by_name"][0]["count"], 4);
-  EXPECT_EQ(j["data_blocks"]["bytes"], 12);
+  EXPECT_EQ(j["data_blocks"]["bytes"], 12 + 32);
   EXPECT_EQ(j["unmodelled"][0]["name"], "glXSwapBuffers");
   EXPECT_EQ(j["display_lists"]["executions"], 2);
 }
