@@ -119,6 +119,11 @@ void ReferenceRenderer::on_window(const Call& c) {
                                   kMaxWindowSide));
   if (w == width_ && h == height_) return;
   std::vector<uint8_t> buffer(size_t(w) * size_t(h) * 4, 0);
+  // OSMesaMakeCurrent frees the old-sized framebuffer while the context may
+  // still be bound to it, then reads it (a use-after-free valgrind shows in
+  // Mesa 22.3). Unbinding first drops the context's references; GL state
+  // stays with the context.
+  if (has_window()) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   if (!OSMesaMakeCurrent(context_, buffer.data(), GL_UNSIGNED_BYTE, GLsizei(w), GLsizei(h)))
     throw ReplayError(fmt::format("window {} {}: OSMesaMakeCurrent refused the buffer", w, h));
   buffer_ = std::move(buffer);  // the heap block moves with it: the pointer GL holds stays valid
@@ -137,22 +142,43 @@ Image ReferenceRenderer::frame() const {
 
 std::string ReferenceRenderer::gl_renderer() const { return gl_renderer_; }
 
-// glEndList is refused when the list both calls other lists and leaves a
-// glBegin open: Mesa 22.3's display-list compiler crashes on that (found by
-// fuzzing; e.g. glNewList 1 GL_COMPILE, glCallList 2, glBegin GL_TRIANGLES,
-// glEndList). Lists that only span a glBegin/glEnd pair are kept, as GL allows.
+// Mesa 22.3's display-list compiler crashes once a list being compiled has
+// called a list that does not exist yet (a forward reference, or one deleted
+// during the compile): a glBegin open at that call, or a later glBegin whose
+// vertices change format (a glNormal after the first glVertex), brings it
+// down. Found by fuzzing; e.g. glNewList 2 GL_COMPILE, glCallList 9, glBegin
+// GL_LINE_STRIP, glVertex2f 0 0, glNormal3f 0 0 1, glEnd, glEndList. The
+// reference refuses a glBegin after such a call, and such a call inside a
+// glBegin; lists calling existing lists, or spanning glBegin/glEnd, are kept.
 void ReferenceRenderer::track_list_compile(const Call& c) {
+  constexpr const char* kRefusal =
+      "{}: a display list that calls a list not defined yet and holds a glBegin can crash Mesa 22.3, "
+      "so the reference refuses the trace";
+  const auto refuse = [&] { throw ReplayError(fmt::format(kRefusal, trace::call_info(c.id).name)); };
   switch (c.id) {
-    case CallId::glCallList: list_calls_lists_ = true; break;
-    case CallId::glCallLists: list_calls_lists_ = list_calls_lists_ || c.args[0].as_int() > 0; break;
-    case CallId::glBegin: list_begin_open_ = list_begin_open_ || c.args[0].as_enum() <= 0xE; break;
-    case CallId::glEnd: list_begin_open_ = false; break;
-    case CallId::glEndList:
-      if (list_calls_lists_ && list_begin_open_)
-        throw ReplayError(
-            "glEndList: this display list calls other lists and leaves a glBegin open; Mesa 22.3 "
-            "crashes compiling that, so the reference refuses the trace");
+    case CallId::glCallList:
+    case CallId::glCallLists: {
+      // glIsList is refused (false) between an executed glBegin and glEnd:
+      // then, and for any glCallLists, count the call as one to a missing list.
+      const bool missing = c.id == CallId::glCallLists ? c.args[0].as_int() > 0 : !glIsList(GLuint(c.args[0].u));
+      list_calls_any_ = true;
+      if (!missing) break;
+      if (list_begin_open_) refuse();
+      list_calls_missing_ = true;
       break;
+    }
+    case CallId::glDeleteLists:
+      // Deleting may remove a list this one has called: count it as missing.
+      if (!list_calls_any_) break;
+      if (list_begin_open_) refuse();
+      list_calls_missing_ = true;
+      break;
+    case CallId::glBegin:
+      if (c.args[0].as_enum() > 0xE) break;  // not a primitive mode: GL refuses it
+      if (list_calls_missing_) refuse();
+      list_begin_open_ = true;
+      break;
+    case CallId::glEnd: list_begin_open_ = false; break;
     default: break;
   }
 }
@@ -219,14 +245,14 @@ void ReferenceRenderer::run_renderer_call(const Call& c) {
       const GLint index = get_integer(GL_LIST_INDEX);
       if (index != kUnset && index != 0 && !compiling_list_) {
         compiling_list_ = true;
-        list_calls_lists_ = list_begin_open_ = false;
+        list_calls_any_ = list_calls_missing_ = list_begin_open_ = false;
       }
       return;
     }
     case CallId::glEndList: {
       glEndList();
       const GLint index = get_integer(GL_LIST_INDEX);
-      if (index == 0) compiling_list_ = list_calls_lists_ = list_begin_open_ = false;
+      if (index == 0) compiling_list_ = list_calls_any_ = list_calls_missing_ = list_begin_open_ = false;
       return;
     }
     default:

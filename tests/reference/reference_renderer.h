@@ -85,10 +85,12 @@ class ReferenceRenderer {
   std::array<ClientArray, kArrayKinds> arrays_{};
   bool other_array_enabled_ = false;  // edge flag, index, fog or secondary colour
   bool lists_may_change_arrays_ = false;
-  // Display list being compiled (GL_LIST_INDEX != 0): whether it calls
-  // other lists and leaves a glBegin open, a mix Mesa 22.3 crashes on.
+  // Display list being compiled (GL_LIST_INDEX != 0): whether it has called
+  // a list that did not exist and has a glBegin open, a mix Mesa 22.3
+  // crashes on (see track_list_compile).
   bool compiling_list_ = false;
-  bool list_calls_lists_ = false;
+  bool list_calls_any_ = false;
+  bool list_calls_missing_ = false;
   bool list_begin_open_ = false;
   std::string gl_renderer_;
 };

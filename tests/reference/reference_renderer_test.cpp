@@ -195,13 +195,28 @@ TEST(ReferenceRenderer, ListsSpanningBeginEndAreKeptButTheMesaCrashIsRefused) {
          make_call(CallId::glVertex2f, {1, 1}), make_call(CallId::glVertex2f, {-1, 1}), make_call(CallId::glEnd),
          present()});
   EXPECT_EQ(count(s.frames.at(0), kGreen), 64u);
-  // Calling another list and leaving glBegin open crashes Mesa 22.3.
+  // So may a list that calls an existing list.
+  Scene t;
+  t.run({window(8, 8), make_call(CallId::glNewList, {1, GL_COMPILE}), color(0, 1, 0), make_call(CallId::glEndList),
+         make_call(CallId::glNewList, {2, GL_COMPILE}), make_call(CallId::glCallList, {1}),
+         make_call(CallId::glBegin, {GL_QUADS}), make_call(CallId::glVertex2f, {-1, -1}), make_call(CallId::glEndList),
+         clear_to(0, 0, 0), clear(), make_call(CallId::glCallList, {2}), make_call(CallId::glVertex2f, {1, -1}),
+         make_call(CallId::glVertex2f, {1, 1}), make_call(CallId::glVertex2f, {-1, 1}), make_call(CallId::glEnd),
+         present()});
+  EXPECT_EQ(count(t.frames.at(0), kGreen), 64u);
+  // Calling a list not defined yet with a glBegin open crashes Mesa 22.3:
+  // refused at the call inside glBegin ...
   ReferenceRenderer r;
   r.execute(window(8, 8));
   r.execute(make_call(CallId::glNewList, {2, GL_COMPILE}));
-  r.execute(make_call(CallId::glCallList, {7}));
   r.execute(make_call(CallId::glBegin, {GL_TRIANGLES}));
-  expect_trace_error(r, make_call(CallId::glEndList), "Mesa 22.3 crashes");
+  expect_trace_error(r, make_call(CallId::glCallList, {9}), "can crash Mesa 22.3");
+  // ... or at a glBegin after the call.
+  ReferenceRenderer q;
+  q.execute(window(8, 8));
+  q.execute(make_call(CallId::glNewList, {2, GL_COMPILE}));
+  q.execute(make_call(CallId::glCallList, {9}));
+  expect_trace_error(q, make_call(CallId::glBegin, {GL_TRIANGLES}), "can crash Mesa 22.3");
 }
 
 TEST(ReferenceRenderer, SecondWindowOfAnotherSizeMakesANewBuffer) {
