@@ -1,15 +1,16 @@
-// The functional pipeline: every stage's core chained in order, on real
-// data, with no notion of time. It makes the frames; the SystemC units add
-// time around the same cores.
+// The functional pipeline: every stage chained in order, on real data, with
+// no notion of time. It makes the frames; the SystemC units put FIFOs and
+// time between the same stages.
 //
-//   vertex fetch -> vertex (T&L) -> assembly -> clip -> setup -> raster
-//   -> fragment depth -> depth test -> fragment colour -> ROP
+//   vertex stage (fetch, T&L, assembly) -> clip stage -> setup -> raster
+//   -> depth test (early depth) -> fragment colour -> ROP
 //
 // Work a scene does not need is skipped: vertices of an indexed draw are
-// transformed once each (a post-transform cache over the draw's index
-// range), culled and zero-area triangles die at setup, empty tiles are
-// never visited, depth is neither read nor written with the test off, and
-// colour is computed only for fragments that passed the depth test.
+// transformed once each, culled and zero-area triangles die at setup, empty
+// tiles are never visited, depth is neither read nor written with the test
+// off, and colour is computed only for fragments that passed the depth test
+// (early depth: without alpha test or texturing nothing later can discard a
+// fragment, so the order cannot change the image).
 #pragma once
 
 #include <cstdint>
@@ -17,34 +18,18 @@
 #include <memory>
 #include <vector>
 
-#include "assembly/primitive_assembly.h"
-#include "clip/clip_core.h"
+#include "clip/clip_stage.h"
 #include "common/commands.h"
 #include "common/surface.h"
 #include "depth/depth_core.h"
 #include "fragment/fragment_core.h"
 #include "raster/raster_core.h"
+#include "rop/clear_core.h"
 #include "rop/rop_core.h"
-#include "setup/setup_core.h"
-#include "vertex/vertex_core.h"
+#include "setup/setup_stage.h"
+#include "vertex/vertex_stage.h"
 
 namespace gfx {
-
-struct VertexStats {
-  uint64_t draws = 0;
-  uint64_t vertices_in = 0;        // vertex positions in draws
-  uint64_t vertices_shaded = 0;    // transformed and lit (after cache)
-  uint64_t lights_evaluated = 0;   // vertex x light evaluations
-};
-
-struct AssemblyStats {
-  uint64_t triangles = 0, lines = 0, points = 0;
-};
-
-struct ClearStats {
-  uint64_t clears = 0;
-  uint64_t color_pixels = 0, depth_pixels = 0;
-};
 
 struct PipelineStats {
   VertexStats vertex;
@@ -58,17 +43,23 @@ struct PipelineStats {
   ClearStats clear;
 };
 
+struct PipelineOptions {
+  FillConvention fill = FillConvention::BottomLeft;
+  float guard_band = 1.0f;     // 1: clip x/y exactly at the viewport, as Mesa
+  bool geometry_only = false;  // stop after setup: no rasterization (trace statistics)
+};
+
+// One 4x4 block through early depth, colour and ROP.
+void process_block(const SetupTriangle& t, int x, int y, CoverageMask mask, DepthCore& depth,
+                   FragmentCore& fragment, RopCore& rop, const ColorSurface& color, const DepthSurface& z);
+
 class FunctionalPipeline : public PipelineSink {
  public:
   using FrameCallback = std::function<void(const ColorSurface& frame, uint64_t index)>;
-
-  struct Options {
-    FillConvention fill = FillConvention::BottomLeft;
-    float guard_band = 1.0f;  // 1: clip x/y exactly at the viewport, as Mesa
-    bool geometry_only = false;  // stop after setup: no rasterization (trace statistics)
-  };
-  // Called for every triangle that leaves setup, before rasterization.
+  // Called for every primitive that leaves setup, before rasterization.
   using TriangleObserver = std::function<void(const SetupTriangle&)>;
+  using Options = PipelineOptions;
+
   FunctionalPipeline() : FunctionalPipeline(Options{}) {}
   explicit FunctionalPipeline(const Options& options);
 
@@ -87,31 +78,17 @@ class FunctionalPipeline : public PipelineSink {
 
  private:
   void bind_state(const std::shared_ptr<const RenderState>& s);
-  void shade_vertices(const DrawCommand& d);
-  void draw_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
-                     const ClipVertex& provoking, uint8_t edge_mask);
-  void draw_line(const ClipVertex& a, const ClipVertex& b, const ClipVertex& provoking);
-  void draw_point(const ClipVertex& a);
-  void rasterize(const SetupTriangle& t);
-  void emit_block(const SetupTriangle& t, int x, int y, CoverageMask mask);
-  GLenum polygon_mode(bool front) const;
 
   Options options_;
   std::shared_ptr<const RenderState> state_;
-  PixelRect draw_rect_;  // viewport, scissor and surface: where triangles land
-  PixelRect wide_rect_;  // scissor and surface: wide lines and points may leave the viewport
-  VertexCore vertex_;
-  ClipCore clip_;
-  SetupCore setup_;
+  VertexStage vertex_;
+  ClipStage clip_;
+  SetupStage setup_;
   RasterCore raster_;
   FragmentCore fragment_;
   DepthCore depth_test_;
   RopCore rop_;
-
-  // Per draw: shaded vertex of each draw position (via the index cache).
-  std::vector<ClipVertex> shaded_;
-  std::vector<uint32_t> slot_of_position_;
-  std::vector<int32_t> slot_of_index_;
+  ClearStats cstats_;
 
   std::vector<uint8_t> color_bytes_;
   std::vector<uint32_t> depth_words_;
@@ -120,9 +97,6 @@ class FunctionalPipeline : public PipelineSink {
   uint64_t frames_ = 0;
   FrameCallback on_frame_;
   TriangleObserver on_triangle_;
-  VertexStats vstats_;
-  AssemblyStats astats_;
-  ClearStats cstats_;
 };
 
 }  // namespace gfx
