@@ -20,3 +20,4 @@ gfx_unit_test(gfx_client_memory_test SOURCES client_memory_test.cpp LIBS gfx_ref
 gfx_unit_test(gfx_reference_renderer_test SOURCES reference_renderer_test.cpp LIBS gfx_reference)
 gfx_unit_test(gfx_osmesa_replay_test SOURCES osmesa_replay_test.cpp LIBS gfx_reference)
 add_dependencies(gfx_osmesa_replay_test gfx_osmesa_replay)
+gfx_unit_test(gfx_reference_fuzz_test SOURCES reference_fuzz_test.cpp LIBS gfx_reference)
