@@ -23,6 +23,10 @@
 //   tracer emits a fake one with the drawable's real size right after the
 //   first make-current), then emits `window` and the held calls. A later
 //   glViewport that grows the drawable emits a new `window` before it.
+//   Sides stop at 16384, gfxsim's largest window (and llvmpipe's largest
+//   viewport).
+//   Calls before the first make-current get no `window` (apitrace trims
+//   keep the make-current, so real recordings have one).
 // - glXSwapBuffers / eglSwapBuffers (and wgl/CGL): `present`.
 // - Calls that cannot change the image (glGet*, glIs*, glGen* name
 //   allocation, glReadPixels, debug markers, visual/context/surface set-up and
@@ -30,6 +34,14 @@
 // - Any other call becomes `unmodelled` (data = its name), counted per name;
 //   so does a calls.def call whose values do not fit its signature or whose
 //   client memory was recorded only as an address (a buffer object offset).
+// - Calls of all threads are merged in the order apitrace yields them (at
+//   their leave events); thread ids, backtraces and return values are read
+//   and not used. Fake calls (written by the tracer, e.g. the viewport after
+//   make-current and the client arrays before a draw) are ordinary calls,
+//   as they are to glretrace.
+//
+// The tallies (calls, dropped, unmodelled by name) are on ApitraceReader;
+// open_trace() hands out a TraceReader, so dynamic_cast to reach them.
 //
 // Errors: a truncated or corrupt file raises TraceError "FILE: offset N:
 // error: ..." (N in the uncompressed stream, or in the file for a broken
