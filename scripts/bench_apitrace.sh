@@ -2,8 +2,10 @@
 # Read speed of gfxsim's apitrace importer next to `apitrace dump` on the same
 # files: the committed recordings and the benchmark's synthetic 2M-call trace.
 # Prints one table: file size, gfxsim's MB/s of .trace file and calls/s
-# (Google Benchmark, wall clock, median of REPETITIONS), and apitrace dump's MB/s (wall
-# clock, median of REPETITIONS runs, output to /dev/null). apitrace dump also
+# (Google Benchmark, median of REPETITIONS), and apitrace dump's MB/s (median
+# of REPETITIONS runs, output to /dev/null). Both are CPU time (user+system),
+# so that the figures hold on a shared, loaded machine; apitrace dump's
+# include its process start (about 10 ms), which dominates the small files. apitrace dump also
 # formats every call as text, so it does more work than the importer: the
 # comparison says how a replay's input stage compares with the usual tool,
 # not that the parsers are equal.
@@ -30,7 +32,7 @@ fi
   --benchmark_format=json >"$json" 2>/dev/null
 
 /usr/bin/python3 - "$json" "$REPETITIONS" <<'EOF'
-import json, os, statistics, subprocess, sys, tempfile, time
+import json, os, resource, statistics, subprocess, sys, tempfile
 
 report = json.load(open(sys.argv[1]))
 reps = int(sys.argv[2])
@@ -45,16 +47,19 @@ medians = {}
 for b in report["benchmarks"]:
     if b.get("aggregate_name") != "median":
         continue
-    parts = [p for p in b["run_name"].split("/") if p != "real_time"]
-    key = parts[-1].replace("BM_", "")
+    key = b["run_name"].split("/")[-1].replace("BM_", "")
     medians[key] = b
+
+def cpu_of_children():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
 
 def dump_seconds(path):
     times = []
     for _ in range(reps):
-        t0 = time.perf_counter()
+        t0 = cpu_of_children()
         subprocess.run(["apitrace", "dump", path], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
-        times.append(time.perf_counter() - t0)
+        times.append(cpu_of_children() - t0)
     return statistics.median(times)
 
 print(f"{'trace':<12} {'file KB':>9} {'apitrace calls':>15} {'gfxsim MB/s':>12} {'gfxsim Mcalls/s':>16} "
@@ -68,5 +73,6 @@ for key, path in files.items():
     theirs = size / dump_seconds(path) / 1e6
     print(f"{key:<12} {size / 1024:>9.1f} {int(b['apitrace_calls']):>15} {ours:>12.1f} {b['calls/s'] / 1e6:>16.2f} "
           f"{theirs:>19.1f} {ours / theirs:>8.1f}x")
-print(f"(both wall clock: gfxsim the median of {reps} Google Benchmark repetitions, apitrace dump the median of {reps} runs; gfxsim calls/s counts the calls it yields)")
+print(f"(CPU time: gfxsim the median of {reps} Google Benchmark repetitions, apitrace dump the median of {reps} runs "
+      "including its process start; gfxsim calls/s counts the calls it yields)")
 EOF

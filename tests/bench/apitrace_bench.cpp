@@ -80,11 +80,11 @@ void read_trace(benchmark::State& state, const std::string& path) {
 void BM_Recorded(benchmark::State& state, const char* name) { read_trace(state, recorded(name)); }
 void BM_Synthetic2M(benchmark::State& state) { read_trace(state, synthetic_trace()); }
 
-BENCHMARK_CAPTURE(BM_Recorded, gears, "gears")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Recorded, demo, "demo")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Recorded, bunny, "bunny")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Recorded, piglit_tri, "piglit_tri")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Synthetic2M)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Recorded, gears, "gears")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Recorded, demo, "demo")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Recorded, bunny, "bunny")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Recorded, piglit_tri, "piglit_tri")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Synthetic2M)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
