@@ -109,6 +109,26 @@ TEST_P(Recorded, DataReferencesPointToTheLatestBlockOfTheRightSize) {
   }
 }
 
+// open_trace() tells the recording by its first bytes and hands out this reader.
+TEST_P(Recorded, OpenTraceReadsItTheSame) {
+  const std::string path = recorded(GetParam() + ".trace");
+  std::ifstream f(path, std::ios::binary);
+  uint8_t head[16] = {};
+  f.read(reinterpret_cast<char*>(head), sizeof head);
+  EXPECT_TRUE(is_apitrace(head, static_cast<size_t>(f.gcount())));
+  auto generic = open_trace(path);
+  EXPECT_EQ(generic->format(), TraceFormat::Apitrace);
+  ASSERT_NE(dynamic_cast<ApitraceReader*>(generic.get()), nullptr);
+  Call c;
+  size_t k = 0;
+  while (generic->next(c)) {
+    ASSERT_LT(k, result.calls.size());
+    EXPECT_EQ(c, result.calls[k]) << k;
+    ++k;
+  }
+  EXPECT_EQ(k, result.calls.size());
+}
+
 INSTANTIATE_TEST_SUITE_P(Traces, Recorded, ::testing::Values("gears", "demo", "bunny", "piglit_tri"));
 
 TEST(RecordedContent, PiglitDrawPixelsIsTheOnlyUnmodelledCall) {

@@ -31,7 +31,6 @@ T& slot(std::vector<T>& table, uint32_t id, const T& fill) {
 
 void RawCall::clear() {
   sig = nullptr;
-  mutable_sig = nullptr;
   fake = incomplete = false;
   args.clear();
   ret = -1;
@@ -203,7 +202,6 @@ void Parser::enter() {
   if (version_ >= 4) call->thread = static_cast<uint32_t>(uint());
   FunctionSig* sig = function_sig();
   call->sig = sig;
-  call->mutable_sig = sig;
   call->no = next_call_no_++;
   call->args.assign(sig->num_args, -1);
   call_details(*call);
@@ -219,7 +217,6 @@ const RawCall* Parser::leave() {
   if (it == pending_.rbegin()) pending_.pop_back();  // the usual case: the call just entered
   else pending_.erase(std::next(it).base());
   call_details(*done_);
-  ++done_->mutable_sig->seen;
   return done_.get();
 }
 

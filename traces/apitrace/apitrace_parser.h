@@ -50,14 +50,10 @@ struct FunctionSig {
   uint32_t id = 0;
   std::string name;
   uint32_t num_args = 0;
-  // Filled by the consumer on first use (the GL mapping caches its decision).
-  int32_t user_class = -1;
-  uint64_t seen = 0;  // calls of this signature read so far
 };
 
 struct RawCall {
   const FunctionSig* sig = nullptr;
-  FunctionSig* mutable_sig = nullptr;
   uint64_t no = 0;           // call number, counted from 0 as apitrace does
   uint32_t thread = 0;
   bool fake = false;         // emitted by the tracer, not by the program
