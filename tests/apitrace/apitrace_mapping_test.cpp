@@ -242,6 +242,15 @@ TEST(ApitraceWindow, EachDrawableKeepsItsSize) {
   EXPECT_EQ(reader.dropped_by_name(), (NameCounts{{"glXMakeCurrent", 1}}));
 }
 
+TEST(ApitraceWindow, AReleaseEndsTheWaitForASize) {
+  TraceBuilder b;
+  b.call("glXMakeCurrent", {Ptr(0x55), I(5), Ptr(0x77)});
+  b.call("glClear", {Bits(0x4000)});
+  b.call("glXMakeCurrent", {Ptr(0x55), I(0), Ptr(0)});
+  b.call("glClearColor", {F(1), F(1), F(1), F(1)});
+  EXPECT_EQ(shape(read_built(b).calls), (std::vector<std::string>{"window 32x32", "glClear", "glClearColor"}));
+}
+
 TEST(ApitraceWindow, HeldCallsAreYieldedBeforeAnError) {
   TraceBuilder b;
   b.call("glXMakeCurrent", {Ptr(0x55), I(5), Ptr(0x77)});

@@ -124,6 +124,7 @@ void ApitraceReader::handle(const RawCall& raw) {
       if (mapper_->binds_context(raw)) {
         on_make_current(raw);
       } else {
+        if (awaiting_size_) resolve_window();  // the released drawable keeps its size
         current_drawable_.reset();  // a release changes nothing on screen
         ++counts.dropped;
         ++dropped_calls_;
