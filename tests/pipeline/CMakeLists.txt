@@ -1,5 +1,11 @@
-# Unit tests of the functional pipeline's cores, the GL front end, and the
-# stress tests (watertightness, hostile geometry) of issue 3.
-gfx_unit_test(gfx_pipeline_test
-  SOURCES setup_test.cpp clip_test.cpp raster_test.cpp vertex_test.cpp assembly_test.cpp unorm_depth_rop_test.cpp
+# Unit tests of the functional pipeline's cores (no model library needed),
+# then the GL front end and the whole-pipeline stress tests of issue 3
+# (watertightness, hostile geometry), then determinism of `gfxsim run`.
+gfx_unit_test(gfx_pipeline_core_test
+  SOURCES setup_test.cpp clip_test.cpp raster_test.cpp vertex_test.cpp assembly_test.cpp
+          unorm_depth_rop_test.cpp watertight_core_test.cpp
+  LIBS gfx_pipeline)
+
+gfx_unit_test(gfx_pipeline_frontend_test
+  SOURCES frontend_test.cpp
   LIBS gfx_model)
