@@ -146,14 +146,16 @@ std::string ReferenceRenderer::gl_renderer() const { return gl_renderer_; }
 // called a list that does not exist yet (a forward reference, or one deleted
 // during the compile): a glBegin open at that call, or a later glBegin whose
 // vertices change format (a glNormal after the first glVertex), brings it
-// down. Found by fuzzing; e.g. glNewList 2 GL_COMPILE, glCallList 9, glBegin
-// GL_LINE_STRIP, glVertex2f 0 0, glNormal3f 0 0 1, glEnd, glEndList. The
-// reference refuses a glBegin after such a call, and such a call inside a
-// glBegin; lists calling existing lists, or spanning glBegin/glEnd, are kept.
+// down; so does deleting, before glEndList, a list it called inside a
+// glBegin. Found by fuzzing; e.g. glNewList 2 GL_COMPILE, glCallList 9,
+// glBegin GL_LINE_STRIP, glVertex2f 0 0, glNormal3f 0 0 1, glEnd, glEndList.
+// The reference refuses a glBegin after such a call, such a call inside a
+// glBegin, and that deletion; lists calling existing lists, or spanning
+// glBegin/glEnd, are kept.
 void ReferenceRenderer::track_list_compile(const Call& c) {
   constexpr const char* kRefusal =
-      "{}: a display list that calls a list not defined yet and holds a glBegin can crash Mesa 22.3, "
-      "so the reference refuses the trace";
+      "{}: in this display list, calls to lists that are missing or deleted around a glBegin can "
+      "crash Mesa 22.3, so the reference refuses the trace";
   const auto refuse = [&] { throw ReplayError(fmt::format(kRefusal, trace::call_info(c.id).name)); };
   switch (c.id) {
     case CallId::glCallList:
@@ -162,15 +164,17 @@ void ReferenceRenderer::track_list_compile(const Call& c) {
       // then, and for any glCallLists, count the call as one to a missing list.
       const bool missing = c.id == CallId::glCallLists ? c.args[0].as_int() > 0 : !glIsList(GLuint(c.args[0].u));
       list_calls_any_ = true;
+      list_calls_inside_begin_ = list_calls_inside_begin_ || list_begin_open_;
       if (!missing) break;
       if (list_begin_open_) refuse();
       list_calls_missing_ = true;
       break;
     }
     case CallId::glDeleteLists:
-      // Deleting may remove a list this one has called: count it as missing.
+      // Deleting may remove a list this one has called: refused when that
+      // call was inside a glBegin, else counted as a call to a missing list.
       if (!list_calls_any_) break;
-      if (list_begin_open_) refuse();
+      if (list_begin_open_ || list_calls_inside_begin_) refuse();
       list_calls_missing_ = true;
       break;
     case CallId::glBegin:
@@ -245,14 +249,14 @@ void ReferenceRenderer::run_renderer_call(const Call& c) {
       const GLint index = get_integer(GL_LIST_INDEX);
       if (index != kUnset && index != 0 && !compiling_list_) {
         compiling_list_ = true;
-        list_calls_any_ = list_calls_missing_ = list_begin_open_ = false;
+        list_calls_any_ = list_calls_inside_begin_ = list_calls_missing_ = list_begin_open_ = false;
       }
       return;
     }
     case CallId::glEndList: {
       glEndList();
       const GLint index = get_integer(GL_LIST_INDEX);
-      if (index == 0) compiling_list_ = list_calls_any_ = list_calls_missing_ = list_begin_open_ = false;
+      if (index == 0) compiling_list_ = list_calls_any_ = list_calls_inside_begin_ = list_calls_missing_ = list_begin_open_ = false;
       return;
     }
     default:

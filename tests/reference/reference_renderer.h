@@ -90,6 +90,7 @@ class ReferenceRenderer {
   // crashes on (see track_list_compile).
   bool compiling_list_ = false;
   bool list_calls_any_ = false;
+  bool list_calls_inside_begin_ = false;
   bool list_calls_missing_ = false;
   bool list_begin_open_ = false;
   std::string gl_renderer_;
