@@ -16,3 +16,5 @@ endfunction()
 gfx_benchmark(trace_parse_bench SOURCES trace_parse_bench.cpp LIBS gfx_trace)
 gfx_benchmark(apitrace_bench SOURCES apitrace_bench.cpp LIBS gfx_trace PkgConfig::Snappy)
 target_compile_definitions(apitrace_bench PRIVATE GFXSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A plain table, not Google Benchmark output: gfxsim's functional path and llvmpipe side by side.
+gfx_benchmark(functional_bench SOURCES functional_bench.cpp LIBS gfx_golden)

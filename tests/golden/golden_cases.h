@@ -1,0 +1,38 @@
+// The golden comparisons, as data: groups of generated traces, each group
+// with the tolerance class the issue sets for it. The golden tests assert on
+// these groups and gfx_golden_table prints their figures, so the README
+// table and the tests measure exactly the same traces.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "call.h"
+
+namespace gfx::golden {
+
+enum class Tolerance {
+  Exact,        // flat-coloured, aliased triangles: zero differing pixels
+  LinesPoints,  // aliased lines and points: the tolerance stated in the test
+  Lit,          // lit, smooth-shaded, depth-tested: max diff 2, PSNR >= 45 dB
+};
+
+struct GoldenTrace {
+  std::string label;  // "random seed 3 320x240 count 1234"
+  std::function<std::vector<trace::Call>()> make;
+};
+
+struct GoldenGroup {
+  std::string name;  // "random_320x240"
+  std::string what;  // one line for the table
+  Tolerance tolerance;
+  std::vector<GoldenTrace> traces;
+};
+
+std::vector<GoldenGroup> golden_groups();
+// Throws std::out_of_range for an unknown name.
+GoldenGroup golden_group(std::string_view name);
+
+}  // namespace gfx::golden
