@@ -3,7 +3,7 @@
 # command line (frames to PNG, --bench timing).
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 
-add_library(gfx_reference STATIC client_memory.cpp gl_dispatch.cpp reference_renderer.cpp)
+add_library(gfx_reference STATIC client_memory.cpp gl_dispatch.cpp reference_renderer.cpp replay_timing.cpp)
 target_include_directories(gfx_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Only libOSMesa: it carries its own GL entry points, and mixing in libGL
 # (glvnd) would route calls to another dispatch.

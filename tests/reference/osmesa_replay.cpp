@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +15,7 @@
 #include <vector>
 
 #include "reference_renderer.h"
+#include "replay_timing.h"
 #include "trace_io.h"
 
 namespace {
@@ -79,52 +79,37 @@ std::vector<gfx::trace::Call> read_all(const std::string& trace_path, gfx::trace
   return calls;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 void print_row(const char* label, const std::vector<double>& ms) {
   if (ms.empty()) return;
-  const double med = median(ms);
+  const double med = gfx::ref::median(ms);
   std::printf("%-20s %8zu %12.3f %10.3f %10.3f %12.1f\n", label, ms.size(), med,
               *std::min_element(ms.begin(), ms.end()), *std::max_element(ms.begin(), ms.end()),
               med > 0 ? 1000.0 / med : 0.0);
 }
 
 int bench(const std::string& trace_path, int replays) {
-  using Clock = std::chrono::steady_clock;
   gfx::trace::TraceFormat format{};
   const auto calls = read_all(trace_path, format);
   // The first frame of each replay runs on a fresh context and so includes
   // llvmpipe's shader compilation: it is reported apart.
   std::vector<double> all_ms, first_ms, later_ms;
   std::string renderer_name;
-  uint64_t frames_per_replay = 0;
+  size_t frames_per_replay = 0;
   for (int rep = 0; rep < replays; ++rep) {
-    gfx::ref::ReferenceRenderer renderer({trace_path, format});
-    uint64_t frames = 0;
-    auto last = Clock::now();
-    for (const auto& call : calls) {
-      if (!renderer.execute(call, /*borrow_data=*/true)) continue;
-      const auto now = Clock::now();
-      const double ms = std::chrono::duration<double, std::milli>(now - last).count();
-      all_ms.push_back(ms);
-      (frames == 0 ? first_ms : later_ms).push_back(ms);
-      ++frames;
-      last = now;
-    }
-    if (frames == 0) {
+    const gfx::ref::ReplayTiming t = gfx::ref::time_replay(calls, {trace_path, format});
+    if (t.frame_ms.empty()) {
       std::fprintf(stderr, "%s: error: the trace presents no frame, nothing to time\n", trace_path.c_str());
       return kExitBadInput;
     }
-    frames_per_replay = frames;
-    if (renderer_name.empty()) renderer_name = renderer.gl_renderer();
+    all_ms.insert(all_ms.end(), t.frame_ms.begin(), t.frame_ms.end());
+    first_ms.push_back(t.frame_ms.front());
+    later_ms.insert(later_ms.end(), t.frame_ms.begin() + 1, t.frame_ms.end());
+    frames_per_replay = t.frame_ms.size();
+    renderer_name = t.gl_renderer;
   }
   const char* threads = std::getenv("LP_NUM_THREADS");
-  std::printf("trace %s: %d replays of %llu frames\nrenderer %s, LP_NUM_THREADS=%s\n", trace_path.c_str(),
-              replays, (unsigned long long)frames_per_replay, renderer_name.c_str(), threads ? threads : "(unset)");
+  std::printf("trace %s: %d replays of %zu frames\nrenderer %s, LP_NUM_THREADS=%s\n", trace_path.c_str(), replays,
+              frames_per_replay, renderer_name.c_str(), threads ? threads : "(unset)");
   std::printf("%-20s %8s %12s %10s %10s %12s\n", "frames", "count", "median ms", "min ms", "max ms",
               "median fps");
   print_row("all", all_ms);

@@ -11,6 +11,7 @@
 
 #include "gl_dispatch.h"
 #include "reference_renderer.h"
+#include "replay_timing.h"
 
 namespace {
 
@@ -346,6 +347,20 @@ TEST(ReferenceRenderer, DitherHasNoEffectOnLlvmpipe) {
   std::set<uint8_t> reds;
   for (size_t i = 0; i < on.rgba.size(); i += 4) reds.insert(on.rgba[i]);
   EXPECT_GT(reds.size(), 200u);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ReplayTiming, OneTimePerPresentAndMedian) {
+  const std::vector<Call> calls = {window(16, 16), full_rect(), present(), clear(), present(), present()};
+  const gfx::ref::ReplayTiming t = gfx::ref::time_replay(calls, {});
+  ASSERT_EQ(t.frame_ms.size(), 3u);
+  for (double ms : t.frame_ms) EXPECT_GE(ms, 0.0);
+  EXPECT_EQ(gfx::ref::median({3, 1, 2}), 2.0);
+  EXPECT_EQ(gfx::ref::median({4, 1, 2, 3}), 2.5);
+  EXPECT_EQ(gfx::ref::median({}), 0.0);
 }
 
 }  // namespace
