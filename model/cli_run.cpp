@@ -35,7 +35,7 @@ bool parse_frames(const std::string& s, uint64_t& first, uint64_t& last) {
 }
 
 struct RunArgs {
-  std::string trace, out, config_file, frames;
+  std::string trace, out, config_file, frames, timeline, scanout;
   std::vector<std::string> sets;
   bool quiet = false;
   bool no_frames = false;
@@ -47,6 +47,8 @@ int run(const RunArgs& a) {
   o.out_dir = a.out;
   o.quiet = a.quiet;
   o.write_frames = !a.no_frames;
+  o.timeline_path = a.timeline;
+  o.scanout_dir = a.scanout;
   if (!a.frames.empty() && !parse_frames(a.frames, o.first_frame, o.last_frame)) {
     std::cerr << fmt::format("gfxsim run: error: --frames {}: expected A-B, A- or A (frame numbers from 0, A <= B)\n",
                              a.frames);
@@ -69,7 +71,15 @@ int run(const RunArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   RunResult r;
   try {
-    r = run_functional(o, config, diag);
+    if (config.sim.mode == "functional") {
+      if (!a.timeline.empty() || !a.scanout.empty()) {
+        std::cerr << "gfxsim run: error: --timeline and --scanout need sim.mode = timed\n";
+        return kExitBadInput;
+      }
+      r = run_functional(o, config, diag);
+    } else {
+      r = run_timed(o, config, diag);
+    }
   } catch (const trace::TraceError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
@@ -91,6 +101,20 @@ int run(const RunArgs& a) {
                              r.height, secs);
     std::cout << fmt::format("  {} triangles rasterized, {} fragments, {} pixels written\n",
                              v("setup.triangles_out"), v("raster.fragments"), v("rop.pixels_written"));
+    if (r.timing) {
+      const TimingResult& t = *r.timing;
+      std::string bottleneck;
+      double best = -1;
+      for (const UnitTiming& u : t.units)
+        if (u.name != "video" && u.name != "cpu" && u.utilization > best) {
+          best = u.utilization;
+          bottleneck = u.name;
+        }
+      std::cout << fmt::format("  {:.0f} GPU cycles ({:.3f} ms simulated at {} MHz), busiest unit {} ({:.0f}%), "
+                               "bus {:.0f}% busy, {} video underruns\n",
+                               t.total_cycles, t.simulated_us / 1000, t.gpu_clock_mhz, bottleneck, 100 * best,
+                               100 * t.buses[0].utilization, t.video.underruns);
+    }
     std::cout << fmt::format("  report: {}/report.txt and report.json\n", a.out);
     if (!r.frames.empty()) std::cout << fmt::format("  frames: {}/frames/\n", a.out);
   }
@@ -108,6 +132,8 @@ void add_run_command(CLI::App& app, int& status) {
   cmd->add_option("--set", args->sets, "override one key: unit.key=value (repeatable)");
   cmd->add_option("--frames", args->frames, "frames to write: A-B, A- or A (from 0)");
   cmd->add_flag("--no-frames", args->no_frames, "write the report only, no PNG frames");
+  cmd->add_option("--timeline", args->timeline, "write a Chrome trace-event JSON timeline (opens in Perfetto)");
+  cmd->add_option("--scanout", args->scanout, "folder for every refresh's PNG and the scanline log");
   cmd->add_flag("--quiet,-q", args->quiet, "no progress, warnings or summary");
   cmd->callback([args, &status] { status = run(*args); });
 }

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "params.h"
+#include "common/params.h"
 
 namespace gfx {
 
@@ -20,14 +20,38 @@ class ConfigError : public std::runtime_error {
 };
 
 struct Config {
+  SimParams sim;
+  CpuParams cpu;
+  BusParams bus;
+  MemoryParams memory;
+  DisplayParams display;
+  DpParams dp;
+  VertexParams vertex;
   ClipParams clip;
+  SetupParams setup;
   RasterParams raster;
+  DepthParams depth;
+  FragmentParams fragment;
+  RopParams rop;
+  FifoParams fifo;
 
-  // Calls visit(unit_name, params) for every unit.
+  // Calls f(unit_name, params) for every unit.
   template <class F>
   void for_each_unit(F&& f) {
+    f(SimParams::kUnit, sim);
+    f(CpuParams::kUnit, cpu);
+    f(BusParams::kUnit, bus);
+    f(MemoryParams::kUnit, memory);
+    f(DisplayParams::kUnit, display);
+    f(DpParams::kUnit, dp);
+    f(VertexParams::kUnit, vertex);
     f(ClipParams::kUnit, clip);
+    f(SetupParams::kUnit, setup);
     f(RasterParams::kUnit, raster);
+    f(DepthParams::kUnit, depth);
+    f(FragmentParams::kUnit, fragment);
+    f(RopParams::kUnit, rop);
+    f(FifoParams::kUnit, fifo);
   }
 
   // Defaults, then the file (if not empty), then each "unit.key=value".

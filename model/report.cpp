@@ -33,6 +33,115 @@ void write_file(const std::string& path, const std::string& text) {
   if (!f.good()) throw std::runtime_error(fmt::format("{}: cannot write the report", path));
 }
 
+nlohmann::json bus_json(const BusTiming& b) {
+  nlohmann::json masters = nlohmann::json::object();
+  for (const MasterTiming& m : b.masters)
+    masters[m.name] = {{"bytes", m.bytes}, {"requests", m.requests}, {"wait_cycles", m.wait_cycles},
+                       {"busy_cycles", m.busy_cycles}};
+  return {{"memory", b.memory},         {"clock_mhz", b.clock_mhz},     {"busy_cycles", b.busy_cycles},
+          {"utilization", b.utilization}, {"bytes", b.bytes},           {"bytes_per_cycle", b.bytes_per_cycle},
+          {"peak_bytes_per_cycle", b.peak_bytes_per_cycle},           {"masters", masters}};
+}
+
+void add_timing(nlohmann::json& j, const TimingResult& t) {
+  j["total"]["cycles"] = t.total_cycles;
+  j["total"]["simulated_us"] = t.simulated_us;
+  j["gpu_clock_mhz"] = t.gpu_clock_mhz;
+  for (nlohmann::json& f : j["frames"]) {
+    for (const FrameTiming& ft : t.frames) {
+      if (ft.index != f["index"].get<uint64_t>()) continue;
+      f["cycles"] = ft.cycles;
+      f["bottleneck"] = ft.bottleneck;
+      f["rendered_at_us"] = ft.rendered_at_us;
+      f["swapped_at_us"] = ft.swapped_at_us;
+      f["shown_at_us"] = ft.shown_at_us;
+      f["busy_cycles"] = ft.busy;
+    }
+  }
+  nlohmann::json units = nlohmann::json::object();
+  std::string bottleneck;
+  double best = -1;
+  for (const UnitTiming& u : t.units) {
+    units[u.name] = {{"clock_mhz", u.clock_mhz}, {"busy_cycles", u.busy_cycles}, {"stall_cycles", u.stall_cycles},
+                     {"idle_cycles", u.idle_cycles}, {"utilization", u.utilization}, {"items", u.items}};
+    if (u.name != "video" && u.name != "cpu" && u.utilization > best) {
+      best = u.utilization;
+      bottleneck = u.name;
+    }
+  }
+  j["units"] = units;
+  j["bottleneck"] = bottleneck;
+  j["bus"] = bus_json(t.buses[0]);
+  if (t.buses.size() > 1) j["fb_bus"] = bus_json(t.buses[1]);
+  nlohmann::json mem = {{"row_hits", 0}, {"row_misses", 0}};
+  for (const BusTiming& b : t.buses) {
+    mem[b.memory] = {{"row_hits", b.row_hits}, {"row_misses", b.row_misses}};
+    mem["row_hits"] = mem["row_hits"].get<uint64_t>() + b.row_hits;
+    mem["row_misses"] = mem["row_misses"].get<uint64_t>() + b.row_misses;
+  }
+  j["memory"] = mem;
+  nlohmann::json positions = nlohmann::json::array();
+  for (const Underrun& u : t.video.underrun_positions)
+    positions.push_back({{"refresh", u.refresh}, {"x", u.x}, {"y", u.y},
+                         {"late_ns", static_cast<double>(to_ps(u.late)) / 1e3}});
+  j["video"] = {{"width", t.video.width},         {"height", t.video.height},
+                {"htotal", t.video.htotal},       {"vtotal", t.video.vtotal},
+                {"pixel_clock_mhz", t.video.pixel_clock_mhz}, {"refresh_hz", t.video.refresh_hz},
+                {"refreshes", t.video.refreshes}, {"lines", t.video.lines},
+                {"bytes", t.video.bytes},         {"underruns", t.video.underruns},
+                {"underrun_positions", positions}, {"swaps", t.swaps}};
+  nlohmann::json fifos = nlohmann::json::object();
+  for (const auto& f : t.fifos)
+    fifos[f.name] = {{"depth", f.depth}, {"items", f.items}, {"full_stalls", f.full_stalls},
+                     {"mean_occupancy", f.mean_occupancy}};
+  j["fifos"] = fifos;
+  nlohmann::json caches = nlohmann::json::object();
+  for (const auto& c : t.caches) caches[c.name] = {{"hits", c.hits}, {"misses", c.misses}, {"writebacks", c.writebacks}};
+  caches["vertex"] = {{"hits", t.vertex_cache.hits}, {"misses", t.vertex_cache.misses}};
+  j["caches"] = caches;
+}
+
+void timing_text(const nlohmann::json& j, std::string& out) {
+  out += fmt::format("\ntiming: {:.0f} GPU cycles at {} MHz ({:.3f} ms simulated); bottleneck {}\n",
+                     j["total"]["cycles"].get<double>(), j["gpu_clock_mhz"].get<double>(),
+                     j["total"]["simulated_us"].get<double>() / 1000, j["bottleneck"].get<std::string>());
+  out += fmt::format("\n  {:<20} {:>9} {:>16} {:>16} {:>16} {:>7} {:>10}\n", "unit", "MHz", "busy cycles",
+                     "stall cycles", "idle cycles", "util", "items");
+  for (const auto& [name, u] : j["units"].items())
+    out += fmt::format("  {:<20} {:>9.0f} {:>16.0f} {:>16.0f} {:>16.0f} {:>6.1f}% {:>10}\n", name,
+                       u["clock_mhz"].get<double>(), u["busy_cycles"].get<double>(), u["stall_cycles"].get<double>(),
+                       u["idle_cycles"].get<double>(), 100 * u["utilization"].get<double>(), u["items"].get<uint64_t>());
+  for (const char* bus : {"bus", "fb_bus"}) {
+    if (!j.contains(bus)) continue;
+    const auto& b = j[bus];
+    out += fmt::format("\n  {} ({}): {:.1f}% busy, {} bytes, {:.2f} of {:.0f} bytes/cycle at {} MHz\n", bus,
+                       b["memory"].get<std::string>(), 100 * b["utilization"].get<double>(), b["bytes"].get<uint64_t>(),
+                       b["bytes_per_cycle"].get<double>(), b["peak_bytes_per_cycle"].get<double>(),
+                       b["clock_mhz"].get<double>());
+    out += fmt::format("  {:<16} {:>14} {:>10} {:>16} {:>16}\n", "master", "bytes", "requests", "wait cycles",
+                       "busy cycles");
+    for (const auto& [name, m] : b["masters"].items())
+      out += fmt::format("  {:<16} {:>14} {:>10} {:>16.0f} {:>16.0f}\n", name, m["bytes"].get<uint64_t>(),
+                         m["requests"].get<uint64_t>(), m["wait_cycles"].get<double>(), m["busy_cycles"].get<double>());
+  }
+  const auto& m = j["memory"];
+  out += fmt::format("\n  memory: {} row hits, {} row misses\n", m["row_hits"].get<uint64_t>(),
+                     m["row_misses"].get<uint64_t>());
+  const auto& v = j["video"];
+  out += fmt::format("  video: {}x{} (total {}x{}) at {:.3f} MHz pixel clock, {:.2f} Hz, {} refreshes, {} underruns\n",
+                     v["width"].get<int>(), v["height"].get<int>(), v["htotal"].get<int>(), v["vtotal"].get<int>(),
+                     v["pixel_clock_mhz"].get<double>(), v["refresh_hz"].get<double>(), v["refreshes"].get<uint64_t>(),
+                     v["underruns"].get<uint64_t>());
+  out += "\n  frame        cycles  bottleneck       rendered us    swapped us      shown us\n";
+  for (const auto& f : j["frames"]) {
+    if (!f.contains("cycles")) continue;
+    out += fmt::format("  {:>5} {:>13.0f}  {:<14} {:>13.1f} {:>13.1f} {:>13.1f}\n", f["index"].get<uint64_t>(),
+                       f["cycles"].get<double>(), f["bottleneck"].get<std::string>(),
+                       f["rendered_at_us"].get<double>(), f["swapped_at_us"].get<double>(),
+                       f["shown_at_us"].get<double>());
+  }
+}
+
 }  // namespace
 
 nlohmann::json build_report(const RunResult& r, Config& config, const Diagnostics& diag) {
@@ -63,6 +172,7 @@ nlohmann::json build_report(const RunResult& r, Config& config, const Diagnostic
                     {"array_vertices", fe.array_vertices}, {"list_calls", fe.list_calls},
                     {"data_bytes", fe.data_bytes}, {"state_snapshots", fe.state_snapshots}};
   j["diagnostics"] = {{"gl_errors", diag_json(diag.gl_errors())}, {"unmodelled", diag_json(diag.unmodelled())}};
+  if (r.timing) add_timing(j, *r.timing);
   if (!r.error.empty()) j["error"] = r.error;
   return j;
 }
@@ -80,10 +190,11 @@ std::string report_text(const nlohmann::json& j) {
   for (const auto& [unit, keys] : j["config"].items())
     for (const auto& [k, v] : keys.items()) out += fmt::format("  {:<28} {}\n", unit + "." + k, v.dump());
 
+  if (j.contains("units")) timing_text(j, out);
   out += "\ntotals\n";
   out += fmt::format("  {:<32} {:>14}  {:<14} {}\n", "counter", "value", "unit", "description");
   for (const auto& [k, v] : j["total"].items())
-    out += fmt::format("  {:<32} {:>14}  {:<14} {}\n", k, v["value"].get<uint64_t>(), v["unit"].get<std::string>(),
+    if (v.is_object()) out += fmt::format("  {:<32} {:>14}  {:<14} {}\n", k, v["value"].get<uint64_t>(), v["unit"].get<std::string>(),
                        v["description"].get<std::string>());
 
   out += "\nper frame\n";

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <limits>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,12 +14,15 @@
 #include "gl_frontend.h"
 #include "pipeline_stats.h"
 #include "trace_io.h"
+#include "video_controller.h"
 
 namespace gfx {
 
 struct RunOptions {
   std::string trace_path;
   std::string out_dir;
+  std::string timeline_path;  // --timeline: Chrome trace-event JSON
+  std::string scanout_dir;    // --scanout: every refresh and the scanline log
   uint64_t first_frame = 0;
   uint64_t last_frame = std::numeric_limits<uint64_t>::max();
   bool quiet = false;
@@ -30,6 +35,71 @@ struct FrameRecord {
   StatTable stats;   // counters of this frame alone
 };
 
+// What the timed model adds to a run.
+struct UnitTiming {
+  std::string name;
+  double clock_mhz = 0;
+  double busy_cycles = 0, stall_cycles = 0, idle_cycles = 0;
+  double utilization = 0;  // busy / total
+  uint64_t items = 0;
+};
+
+struct MasterTiming {
+  std::string name;
+  uint64_t bytes = 0, requests = 0;
+  double wait_cycles = 0, busy_cycles = 0;  // bus clock
+};
+
+struct BusTiming {
+  std::string name, memory;
+  double clock_mhz = 0;
+  double busy_cycles = 0, utilization = 0;
+  double bytes_per_cycle = 0, peak_bytes_per_cycle = 0;
+  uint64_t bytes = 0;
+  std::vector<MasterTiming> masters;
+  uint64_t row_hits = 0, row_misses = 0;
+};
+
+struct FrameTiming {
+  uint64_t index = 0;
+  double cycles = 0;         // GPU cycles from the previous frame's end to this one's
+  double rendered_at_us = 0; // in memory (the ROP's flush)
+  double swapped_at_us = 0;  // on the front buffer
+  double shown_at_us = 0;    // end of the first refresh that showed it
+  std::string bottleneck;    // the unit busiest during the frame
+  std::map<std::string, double> busy;  // per unit, cycles of its clock, during the frame
+};
+
+struct TimingResult {
+  double gpu_clock_mhz = 0;
+  double total_cycles = 0;  // GPU cycles until the last frame was shown (or the pipeline drained)
+  double simulated_us = 0;
+  std::vector<UnitTiming> units;
+  std::vector<BusTiming> buses;
+  std::vector<FrameTiming> frames;
+  struct Fifo {
+    std::string name;
+    uint64_t depth = 0, items = 0, full_stalls = 0;
+    double mean_occupancy = 0;
+  };
+  std::vector<Fifo> fifos;
+  struct Cache {
+    std::string name;
+    uint64_t hits = 0, misses = 0, writebacks = 0;
+  };
+  std::vector<Cache> caches;
+  struct Video {
+    int width = 0, height = 0, htotal = 0, vtotal = 0;
+    double pixel_clock_mhz = 0, refresh_hz = 0;
+    uint64_t refreshes = 0, lines = 0, bytes = 0, underruns = 0;
+    std::vector<Underrun> underrun_positions;
+  } video;
+  struct VertexCache {
+    uint64_t hits = 0, misses = 0;
+  } vertex_cache;
+  uint64_t swaps = 0;
+};
+
 struct RunResult {
   std::string trace_path;
   trace::TraceFormat format = trace::TraceFormat::Text;
@@ -39,10 +109,14 @@ struct RunResult {
   StatTable total;
   FrontEndStats front_end;
   std::string error;  // a trace error that stopped the run (frames before it are kept)
+  std::optional<TimingResult> timing;
 };
 
 // Throws trace::TraceError when the trace cannot be opened at all; a trace
 // error later is returned in RunResult::error after the frames before it.
 RunResult run_functional(const RunOptions& options, Config& config, Diagnostics& diag);
+// The SystemC model: cycles, bandwidth, contention and scan-out. Frames are
+// what the video controller showed. One per process (SystemC elaborates once).
+RunResult run_timed(const RunOptions& options, Config& config, Diagnostics& diag);
 
 }  // namespace gfx

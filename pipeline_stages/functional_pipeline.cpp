@@ -53,7 +53,7 @@ void FunctionalPipeline::draw(const DrawCommand& d) {
   bind_state(d.state);
   vertex_.shade(d);
   SetupTriangle t;
-  vertex_.assemble_primitives(d, clip_.core(), [&](const Primitive& p) {
+  vertex_.assemble_primitives(d, clip_.core(), [&](const Primitive& p, uint32_t) {
     clip_.process(p, [&](const WindowPrimitive& w) {
       if (!setup_.setup(w, t)) return;
       if (on_triangle_ && w.kind == PrimKind::Triangle) on_triangle_(t);

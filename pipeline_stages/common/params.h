@@ -28,9 +28,12 @@ class ParamVisitor {
 struct ClipParams {
   static constexpr const char* kUnit = "clip";
   double guard_band = 1.0;
+  double cycles_per_primitive = 1, cycles_per_clipped = 16;
   void visit(ParamVisitor& v) {
     v.field("guard_band", guard_band, 1.0, 1.0e6, "viewports",
             "x/y clip planes at this multiple of the viewport (1 = exact clipping, as Mesa)");
+    v.field("cycles_per_primitive", cycles_per_primitive, 0, 1e6, "cycles", "clip test of one primitive");
+    v.field("cycles_per_clipped", cycles_per_clipped, 0, 1e6, "cycles", "extra for a primitive that is cut");
   }
 };
 
@@ -38,9 +41,217 @@ struct ClipParams {
 struct RasterParams {
   static constexpr const char* kUnit = "raster";
   std::string fill_convention = "bottom_left";
+  double cycles_per_tile = 1, cycles_per_block16 = 1, cycles_per_block = 1;
   void visit(ParamVisitor& v) {
     v.field("fill_convention", fill_convention, {"bottom_left", "top_left"},
             "horizontal edge that owns samples exactly on it, in GL's y-up terms (bottom_left: llvmpipe)");
+    v.field("cycles_per_tile", cycles_per_tile, 0, 1e6, "cycles", "testing a 64x64 tile against the edges");
+    v.field("cycles_per_block16", cycles_per_block16, 0, 1e6, "cycles", "testing a 16x16 block");
+    v.field("cycles_per_block", cycles_per_block, 0, 1e6, "cycles", "emitting a 4x4 block with its coverage");
+  }
+};
+
+// The simulation as a whole.
+struct SimParams {
+  static constexpr const char* kUnit = "sim";
+  std::string mode = "timed";
+  std::string fidelity = "approx";
+  double quantum_ns = 1000;
+  double gpu_clock_mhz = 500;
+  void visit(ParamVisitor& v) {
+    v.field("mode", mode, {"timed", "functional"},
+            "timed: the SystemC model with cycles, bandwidth and scan-out; functional: frames and counters only");
+    v.field("fidelity", fidelity, {"approx", "detailed"},
+            "work-item grain: approx (batches of primitives and blocks, bus chunks) or detailed (one block, one burst)");
+    v.field("quantum_ns", quantum_ns, 1, 1e9, "ns", "how far a unit may run ahead of SystemC's time before it yields");
+    v.field("gpu_clock_mhz", gpu_clock_mhz, 1, 1e5, "MHz", "clock of the display processor and the pipeline units");
+  }
+};
+
+// The host processor that plays the trace (the GL driver).
+struct CpuParams {
+  static constexpr const char* kUnit = "cpu";
+  double clock_mhz = 2000;
+  double cycles_per_call = 40;
+  double cycles_per_byte = 0.25;
+  void visit(ParamVisitor& v) {
+    v.field("clock_mhz", clock_mhz, 1, 1e5, "MHz", "CPU clock");
+    v.field("cycles_per_call", cycles_per_call, 0, 1e9, "cycles", "driver work per GL call");
+    v.field("cycles_per_byte", cycles_per_byte, 0, 1e6, "cycles/B", "copying vertex data and commands");
+  }
+};
+
+// System memory (and the dedicated frame-buffer memory, which is the same kind).
+struct MemoryParams {
+  static constexpr const char* kUnit = "memory";
+  std::string frame_buffer = "system";
+  double clock_mhz = 800;
+  int64_t bytes_per_cycle = 8;
+  int64_t banks = 8;
+  int64_t row_bytes = 2048;
+  int64_t cas_cycles = 14;
+  int64_t row_miss_cycles = 28;
+  int64_t ring_kib = 1024;
+  int64_t vertex_heap_kib = 65536;
+  void visit(ParamVisitor& v) {
+    v.field("frame_buffer", frame_buffer, {"system", "dedicated"},
+            "where colour and depth buffers live: system memory, or a memory of their own on its own bus");
+    v.field("clock_mhz", clock_mhz, 1, 1e5, "MHz", "memory clock");
+    v.field("bytes_per_cycle", bytes_per_cycle, 1, 4096, "B/cycle", "data transferred per memory cycle");
+    v.field("banks", banks, 1, 256, "banks", "independent banks, each with one open row");
+    v.field("row_bytes", row_bytes, 64, 1 << 20, "B", "bytes of one row of a bank");
+    v.field("cas_cycles", cas_cycles, 0, 1000, "cycles", "read latency on an open row");
+    v.field("row_miss_cycles", row_miss_cycles, 0, 1000, "cycles", "extra time to close a row and open another");
+    v.field("ring_kib", ring_kib, 4, 1 << 20, "KiB", "size of the command ring");
+    v.field("vertex_heap_kib", vertex_heap_kib, 64, 1 << 22, "KiB", "size of the vertex data heap the driver copies into");
+  }
+};
+
+// The system bus (and the frame-buffer memory's bus when it is dedicated).
+struct BusParams {
+  static constexpr const char* kUnit = "bus";
+  int64_t width_bytes = 16;
+  double clock_mhz = 500;
+  int64_t burst_bytes = 64;
+  int64_t chunk_bytes = 1024;
+  std::string arbitration = "round_robin";
+  int64_t write_buffer = 16;
+  // Fixed priority (lower wins) and weights, per master.
+  int64_t priority_video = 0, priority_cpu = 1, priority_cmd_fetch = 2, priority_vertex_fetch = 3,
+          priority_texture = 4, priority_depth = 5, priority_color = 6;
+  int64_t weight_video = 1, weight_cpu = 1, weight_cmd_fetch = 1, weight_vertex_fetch = 1, weight_texture = 1,
+          weight_depth = 1, weight_color = 1;
+  void visit(ParamVisitor& v) {
+    v.field("width_bytes", width_bytes, 1, 4096, "B", "bytes moved per bus cycle");
+    v.field("clock_mhz", clock_mhz, 1, 1e5, "MHz", "bus clock");
+    v.field("burst_bytes", burst_bytes, 4, 4096, "B", "bytes of one burst (the detailed grain of arbitration)");
+    v.field("chunk_bytes", chunk_bytes, 4, 1 << 20, "B", "bytes granted at once at approx fidelity");
+    v.field("arbitration", arbitration, {"round_robin", "fixed_priority", "weighted"},
+            "who gets the bus when several masters wait");
+    v.field("write_buffer", write_buffer, 1, 1 << 16, "requests", "posted writes a master may have outstanding");
+    const char* pd = "fixed-priority rank of the master (0 = highest)";
+    v.field("priority.video", priority_video, 0, 100, "", pd);
+    v.field("priority.cpu", priority_cpu, 0, 100, "", pd);
+    v.field("priority.cmd_fetch", priority_cmd_fetch, 0, 100, "", pd);
+    v.field("priority.vertex_fetch", priority_vertex_fetch, 0, 100, "", pd);
+    v.field("priority.texture", priority_texture, 0, 100, "", pd);
+    v.field("priority.depth", priority_depth, 0, 100, "", pd);
+    v.field("priority.color", priority_color, 0, 100, "", pd);
+    const char* wd = "weighted arbitration: chunks granted per round";
+    v.field("weight.video", weight_video, 1, 1000, "", wd);
+    v.field("weight.cpu", weight_cpu, 1, 1000, "", wd);
+    v.field("weight.cmd_fetch", weight_cmd_fetch, 1, 1000, "", wd);
+    v.field("weight.vertex_fetch", weight_vertex_fetch, 1, 1000, "", wd);
+    v.field("weight.texture", weight_texture, 1, 1000, "", wd);
+    v.field("weight.depth", weight_depth, 1, 1000, "", wd);
+    v.field("weight.color", weight_color, 1, 1000, "", wd);
+  }
+  int64_t priority_of(const std::string& m) const;
+  int64_t weight_of(const std::string& m) const;
+};
+
+// The display: video timings and the scan-out FIFO.
+struct DisplayParams {
+  static constexpr const char* kUnit = "display";
+  double refresh_hz = 60;
+  bool vsync = true;
+  int64_t h_front_porch = 16, h_sync = 96, h_back_porch = 48;
+  int64_t v_front_porch = 10, v_sync = 2, v_back_porch = 33;
+  int64_t fifo_bytes = 8192;
+  int64_t fetch_bytes = 1024;
+  void visit(ParamVisitor& v) {
+    v.field("refresh_hz", refresh_hz, 1, 1000, "Hz", "refreshes per second (sets the pixel clock with the timings)");
+    v.field("vsync", vsync, "", "swap buffers only at vertical blanking (off: at once, with tearing)");
+    v.field("h_front_porch", h_front_porch, 0, 1 << 16, "pixels", "blank pixels after the active line");
+    v.field("h_sync", h_sync, 0, 1 << 16, "pixels", "horizontal sync pulse");
+    v.field("h_back_porch", h_back_porch, 0, 1 << 16, "pixels", "blank pixels before the active line");
+    v.field("v_front_porch", v_front_porch, 0, 1 << 16, "lines", "blank lines after the active frame");
+    v.field("v_sync", v_sync, 0, 1 << 16, "lines", "vertical sync pulse");
+    v.field("v_back_porch", v_back_porch, 0, 1 << 16, "lines", "blank lines before the active frame");
+    v.field("fifo_bytes", fifo_bytes, 64, 1 << 24, "B", "scan-out line FIFO");
+    v.field("fetch_bytes", fetch_bytes, 16, 1 << 20, "B", "bytes the video controller asks for at once (refill grain)");
+  }
+};
+
+// Per-item costs of the display processor and the pipeline units, in GPU clock cycles.
+struct DpParams {
+  static constexpr const char* kUnit = "dp";
+  double cycles_per_packet = 8, cycles_per_byte = 0.125;
+  void visit(ParamVisitor& v) {
+    v.field("cycles_per_packet", cycles_per_packet, 0, 1e6, "cycles", "decoding one command packet");
+    v.field("cycles_per_byte", cycles_per_byte, 0, 1e6, "cycles/B", "parsing packet payload");
+  }
+};
+
+struct VertexParams {
+  static constexpr const char* kUnit = "vertex";
+  double cycles_per_vertex = 4, cycles_per_light = 8;
+  int64_t cache_entries = 32;
+  int64_t batch_vertices = 256;
+  void visit(ParamVisitor& v) {
+    v.field("cycles_per_vertex", cycles_per_vertex, 0, 1e6, "cycles", "transform of one vertex");
+    v.field("cycles_per_light", cycles_per_light, 0, 1e6, "cycles", "lighting of one vertex by one light");
+    v.field("cache_entries", cache_entries, 0, 1 << 16, "vertices", "post-transform cache (FIFO replacement; 0 = none)");
+    v.field("batch_vertices", batch_vertices, 1, 1 << 20, "vertices", "vertices fetched per bus request at approx fidelity");
+  }
+};
+
+struct SetupParams {
+  static constexpr const char* kUnit = "setup";
+  double cycles_per_triangle = 2, cycles_per_line = 4, cycles_per_point = 1, cycles_per_rejected = 1;
+  void visit(ParamVisitor& v) {
+    v.field("cycles_per_triangle", cycles_per_triangle, 0, 1e6, "cycles", "edge and plane set-up of a triangle");
+    v.field("cycles_per_line", cycles_per_line, 0, 1e6, "cycles", "set-up of a line");
+    v.field("cycles_per_point", cycles_per_point, 0, 1e6, "cycles", "set-up of a point");
+    v.field("cycles_per_rejected", cycles_per_rejected, 0, 1e6, "cycles", "a culled or zero-area primitive");
+  }
+};
+
+struct DepthParams {
+  static constexpr const char* kUnit = "depth";
+  double cycles_per_block = 1;
+  int64_t tile_w = 8, tile_h = 8, cache_tiles = 16;
+  void visit(ParamVisitor& v) {
+    v.field("cycles_per_block", cycles_per_block, 0, 1e6, "cycles", "depth test of one 4x4 block");
+    v.field("tile_w", tile_w, 4, 256, "pixels", "width of a depth cache tile");
+    v.field("tile_h", tile_h, 1, 256, "pixels", "height of a depth cache tile");
+    v.field("cache_tiles", cache_tiles, 1, 1 << 16, "tiles", "depth cache size (LRU, write-back)");
+  }
+};
+
+struct FragmentParams {
+  static constexpr const char* kUnit = "fragment";
+  double fragments_per_cycle = 4;
+  void visit(ParamVisitor& v) {
+    v.field("fragments_per_cycle", fragments_per_cycle, 0.01, 1e6, "fragments/cycle", "colour interpolation rate");
+  }
+};
+
+struct RopParams {
+  static constexpr const char* kUnit = "rop";
+  double cycles_per_block = 1, blend_cycles_per_block = 2, clear_bytes_per_cycle = 64;
+  int64_t tile_w = 8, tile_h = 8, cache_tiles = 16;
+  void visit(ParamVisitor& v) {
+    v.field("cycles_per_block", cycles_per_block, 0, 1e6, "cycles", "writing one 4x4 block");
+    v.field("blend_cycles_per_block", blend_cycles_per_block, 0, 1e6, "cycles", "blending one 4x4 block");
+    v.field("clear_bytes_per_cycle", clear_bytes_per_cycle, 1, 1e6, "B/cycle", "clear rate of colour and depth");
+    v.field("tile_w", tile_w, 4, 256, "pixels", "width of a colour cache tile");
+    v.field("tile_h", tile_h, 1, 256, "pixels", "height of a colour cache tile");
+    v.field("cache_tiles", cache_tiles, 1, 1 << 16, "tiles", "colour cache size (LRU, write-back)");
+  }
+};
+
+// Depths of the FIFOs between units, and the batch sizes of approx fidelity.
+struct FifoParams {
+  static constexpr const char* kUnit = "fifo";
+  int64_t commands = 64, primitives = 16, blocks = 32;
+  int64_t batch_primitives = 64, batch_blocks = 64;
+  void visit(ParamVisitor& v) {
+    v.field("commands", commands, 1, 1 << 20, "items", "display processor to vertex unit");
+    v.field("primitives", primitives, 1, 1 << 20, "items", "between vertex, clip, setup and raster");
+    v.field("blocks", blocks, 1, 1 << 20, "items", "between raster, depth, fragment, AA and ROP");
+    v.field("batch_primitives", batch_primitives, 1, 1 << 16, "primitives", "primitives per item at approx fidelity");
+    v.field("batch_blocks", batch_blocks, 1, 1 << 16, "blocks", "4x4 blocks per item at approx fidelity");
   }
 };
 

@@ -8,6 +8,7 @@
 // which depends on whether any vertex of the draw needs clipping.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -35,7 +36,8 @@ class VertexStage {
 
   // Shades the draw's vertices; then assemble() yields its primitives.
   void shade(const DrawCommand& d);
-  // Calls emit(const Primitive&) for every primitive of the last shaded draw.
+  // Calls emit(const Primitive&, uint32_t last) for every primitive of the
+  // last shaded draw; `last` is the highest draw position it uses.
   template <class Emit>
   void assemble_primitives(const DrawCommand& d, const ClipCore& clip, Emit&& emit);
 
@@ -77,7 +79,7 @@ void VertexStage::assemble_primitives(const DrawCommand& d, const ClipCore& clip
       case PrimKind::Line: ++astats_.lines; break;
       case PrimKind::Point: ++astats_.points; break;
     }
-    emit(static_cast<const Primitive&>(p));
+    emit(static_cast<const Primitive&>(p), std::max({a.v[0], a.v[1], a.v[2]}));
   });
 }
 

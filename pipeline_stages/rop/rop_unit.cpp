@@ -1,0 +1,88 @@
+#include "rop_unit.h"
+
+#include "common/draw_rects.h"
+
+namespace gfx {
+
+RopUnit::RopUnit(sc_core::sc_module_name name, const Clock& clock, sc_time quantum, const RopParams& p, BusPort& bus,
+                 const FrameLayout& fb)
+    : PipelineUnit(name, clock, quantum), p_(p), bus_(bus), master_(bus.master("color")), fb_(fb),
+      cache_(static_cast<int>(p.tile_w), static_cast<int>(p.tile_h), static_cast<int>(p.cache_tiles)) {
+  SC_THREAD(run);
+}
+
+void RopUnit::flush() {
+  for (int64_t t : cache_.flush())
+    bus_.write(master_, cache_.tile_access(t, fb_.back_addr(), fb_.pitch, 4, fb_.width, fb_.height), local_time());
+}
+
+void RopUnit::blocks(const Work& w) {
+  if (w.state.get() != bound_) {
+    bound_ = w.state.get();
+    core_.set_state(w.state->blend);
+  }
+  const ColorSurface color = fb_.back_color();
+  const bool reads = core_.reads_destination();
+  const double cycles = w.state->blend.enabled ? p_.blend_cycles_per_block : p_.cycles_per_block;
+  for (const BlockWork& bw : w.blocks) {
+    const FragmentBlock& b = bw.block;
+    const TileCache::Access a = cache_.access(b.x, b.y, true);
+    if (!a.hit) {
+      if (a.evict_dirty)
+        bus_.write(master_, cache_.tile_access(a.evicted_tile, fb_.back_addr(), fb_.pitch, 4, fb_.width, fb_.height),
+                   local_time());
+      if (reads) {
+        const MemAccess tile = cache_.tile_access(cache_.tile_of(b.x, b.y), fb_.back_addr(), fb_.pitch, 4, fb_.width, fb_.height);
+        stall_until(bus_.read(master_, tile, local_time()));
+      }
+    }
+    core_.write(b, color);
+    work(cycles);
+  }
+}
+
+void RopUnit::clear(const Work& w) {
+  const auto& cm = w.clear.state->blend.color_mask;
+  if (!(w.clear.mask & GL_COLOR_BUFFER_BIT) || !(cm[0] || cm[1] || cm[2] || cm[3])) return;
+  ClearCommand c = w.clear;
+  c.mask = GL_COLOR_BUFFER_BIT;
+  clear_surfaces(c, fb_.back_color(), fb_.depth(), clear_stats_);
+  const PixelRect r = scissor_rect(c.state->raster, fb_.width, fb_.height);
+  if (r.empty()) return;
+  cache_.invalidate();
+  MemAccess a{fb_.back_addr() + static_cast<uint64_t>(r.y0) * fb_.pitch + static_cast<uint64_t>(r.x0) * 4,
+              static_cast<uint32_t>((r.x1 - r.x0) * 4), static_cast<uint32_t>(r.y1 - r.y0), fb_.pitch};
+  work(static_cast<double>(a.bytes()) / p_.clear_bytes_per_cycle);
+  bus_.write(master_, a, local_time());
+}
+
+void RopUnit::run() {
+  while (true) {
+    Work w = take();
+    switch (w.kind) {
+      case WorkKind::Blocks: blocks(w); break;
+      case WorkKind::Clear: clear(w); break;
+      case WorkKind::Present:
+        flush();
+        cache_.invalidate();  // the back buffer changes at the swap
+        if (on_present) on_present(w.frame, local_time());
+        break;
+      case WorkKind::Sync:
+        flush();
+        if (on_sync) on_sync(local_time());
+        break;
+      case WorkKind::Resize:
+        cache_.invalidate();
+        bound_ = nullptr;
+        break;
+      case WorkKind::End:
+        flush();
+        if (on_end) on_end(local_time());
+        return;
+      default: break;
+    }
+    sync_if_needed();
+  }
+}
+
+}  // namespace gfx

@@ -1,0 +1,59 @@
+// The vertex unit: fetches a draw's indices and vertex data over the bus
+// (master "vertex_fetch"), transforms and lights vertices, assembles
+// primitives and sends them on in batches.
+//
+// Fidelity note: the functional stage shades each distinct vertex of a draw
+// once; the cost model runs the index stream through a post-transform cache
+// of `vertex.cache_entries` with FIFO replacement (as classic GPUs), and
+// every miss costs a fetch of the vertex's bytes and cycles_per_vertex +
+// lights * cycles_per_light. Fetches are issued per batch of
+// `vertex.batch_vertices` positions (one vertex at detailed fidelity), as
+// one read of the batch's missing vertices' bytes.
+#pragma once
+
+#include <deque>
+#include <functional>
+#include <unordered_set>
+
+#include "clip/clip_core.h"
+#include "common/params.h"
+#include "common/unit_base.h"
+#include "vertex/vertex_stage.h"
+
+namespace gfx {
+
+struct VertexUnitStats {
+  uint64_t cache_hits = 0, cache_misses = 0;
+  uint64_t fetched_bytes = 0;
+};
+
+class VertexUnit : public PipelineUnit {
+ public:
+  SC_HAS_PROCESS(VertexUnit);
+  VertexUnit(sc_core::sc_module_name name, const Clock& clock, sc_time quantum, const VertexParams& p,
+             const Grain& grain, BusPort& bus, float guard_band);
+
+  VertexStage& stage() { return stage_; }
+  const VertexUnitStats& unit_stats() const { return ustats_; }
+  // Called after each draw's vertex data has been read (its heap bytes may be reused).
+  std::function<void(uint64_t sequence)> on_draw_consumed;
+
+ private:
+  void run();
+  void draw(const Work& w);
+  // Charges fetch and shading of positions [from, to) of the draw.
+  void fetch_batch(const DrawWork& d, uint32_t from, uint32_t to);
+
+  VertexParams p_;
+  Grain grain_;
+  BusPort& bus_;
+  int master_;
+  float guard_band_;
+  VertexStage stage_;
+  ClipCore outcodes_;  // only for the quad-split decision
+  std::deque<uint32_t> cache_fifo_;
+  std::unordered_set<uint32_t> cache_set_;
+  VertexUnitStats ustats_;
+};
+
+}  // namespace gfx
