@@ -12,10 +12,14 @@
 #include <string>
 
 #include "image.h"
+#include "trace_io.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+
+// GL's values, spelled here so the test needs no GL header.
+constexpr double kGlFloat = 0x1406, kGlVertexArray = 0x8074, kGlQuads = 0x7;
 
 const std::string kReplay = std::string(GFXSIM_BINARY_DIR) + "/gfx_osmesa_replay";
 
@@ -151,6 +155,32 @@ TEST(OsmesaReplay, BadTracesExitTwoWithTheMessage) {
 
   r = replay(dir, unknown.string());  // no --out
   EXPECT_EQ(r.status, 2);
+}
+
+TEST(OsmesaReplay, BinaryTracesFromTheWriter) {
+  using gfx::trace::CallId;
+  using gfx::trace::make_call;
+  const fs::path dir = test_dir();
+  const float quad[] = {-1, -1, 1, -1, 1, 1, -1, 1};
+  {
+    auto w = gfx::trace::create_trace_writer((dir / "ok.gtrb").string());
+    w->write(make_call(CallId::window, {24, 8}));
+    w->write(make_call(CallId::glColor3f, {0, 0, 1}));
+    w->write(gfx::trace::make_data(1, gfx::trace::ElemType::F32, quad, sizeof quad));
+    w->write(make_call(CallId::glVertexPointer, {2, kGlFloat, 0, 1}));
+    w->write(make_call(CallId::glEnableClientState, {kGlVertexArray}));
+    w->write(make_call(CallId::glDrawArrays, {kGlQuads, 0, 4}));
+    w->write(make_call(CallId::present));
+    w->write(make_call(CallId::glDrawArrays, {kGlQuads, 0, 5}));  // one vertex too many
+    w->write(make_call(CallId::present));
+    w->finish();
+  }
+  const Outcome r = replay(dir, (dir / "ok.gtrb").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("ok.gtrb: offset "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("GL_VERTEX_ARRAY elements 0..4"), std::string::npos) << r.err;
+  // The frame before the bad call was written.
+  EXPECT_TRUE(all_pixels(gfx::read_png((dir / "out/frame_0000.png").string()), {0, 0, 255, 255}));
 }
 
 TEST(OsmesaReplay, BenchPrintsTimePerFrame) {
