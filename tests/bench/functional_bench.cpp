@@ -5,8 +5,9 @@
 // alike. A frame's time is everything between two presents (the trace's
 // calls, rasterization, and for llvmpipe the glFinish). The first frame of
 // each replay is left out on both sides: it holds llvmpipe's shader
-// compilation (as gfx_osmesa_replay --bench reports it apart) and gfxsim's
-// buffer allocation. Nothing is written to disk.
+// compilation (each llvmpipe replay is on a fresh context, through
+// gfx::ref::time_replay as gfx_osmesa_replay --bench) and gfxsim's buffer
+// allocation. Nothing is written to disk.
 //
 // Prints, per scene: median ms/frame of each, their ratio, and gfxsim's
 // triangles/s and shaded fragments/s (setup.triangles_out and
@@ -31,6 +32,7 @@
 #include "gl_frontend.h"
 #include "golden_compare.h"
 #include "reference_renderer.h"
+#include "replay_timing.h"
 
 namespace {
 
@@ -38,8 +40,8 @@ using Clock = std::chrono::steady_clock;
 using gfx::trace::Call;
 
 struct Options {
-  int replays = 5;
-  int frames = 6;
+  int replays = 7;
+  int frames = 8;
   std::string mesh = gfx::golden::kBunnyPath;
 };
 
@@ -49,11 +51,15 @@ struct Samples {
   std::vector<double> fragments;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+// 1.33e6 -> "1.33 M": rates of very different sizes in one column.
+std::string si(double v) {
+  static constexpr const char* kPrefix[] = {"", " k", " M", " G"};
+  int p = 0;
+  while (v >= 1000 && p < 3) {
+    v /= 1000;
+    ++p;
+  }
+  return fmt::format("{:.3g}{}", v, kPrefix[p]);
 }
 
 double ms_since(Clock::time_point& last) {
@@ -85,14 +91,8 @@ void replay_gfxsim(const std::vector<Call>& calls, Samples& s) {
 }
 
 void replay_llvmpipe(const std::vector<Call>& calls, Samples& s) {
-  gfx::ref::ReferenceRenderer renderer;  // fresh context: as gfx_osmesa_replay --bench
-  uint64_t frame = 0;
-  auto last = Clock::now();
-  for (const Call& c : calls) {
-    if (!renderer.execute(c, /*borrow_data=*/true)) continue;
-    const double ms = ms_since(last);
-    if (frame++ > 0) s.ms.push_back(ms);
-  }
+  const gfx::ref::ReplayTiming t = gfx::ref::time_replay(calls, {});
+  s.ms.insert(s.ms.end(), t.frame_ms.begin() + std::min<size_t>(1, t.frame_ms.size()), t.frame_ms.end());
 }
 
 struct Scene {
@@ -107,11 +107,12 @@ void run_scene(const Scene& scene, const Options& opt) {
     replay_gfxsim(calls, g);
     replay_llvmpipe(calls, m);
   }
+  using gfx::ref::median;
   const double g_ms = median(g.ms), m_ms = median(m.ms);
   const double tris = median(g.triangles), frags = median(g.fragments);
-  std::printf("| %s | %dx%d | %zu | %.2f | %.2f | %.2f | %.0f | %.2f | %.0f | %.1f |\n", scene.name.c_str(),
-              scene.gen.width, scene.gen.height, g.ms.size(), g_ms, m_ms, g_ms / m_ms, tris,
-              tris / (g_ms / 1e3) / 1e6, frags, frags / (g_ms / 1e3) / 1e6);
+  std::printf("| %s | %dx%d | %zu + %zu | %.2f | %.2f | %.2f | %.0f | %s | %.0f | %s |\n", scene.name.c_str(),
+              scene.gen.width, scene.gen.height, g.ms.size(), m.ms.size(), g_ms, m_ms, g_ms / m_ms, tris,
+              si(tris / (g_ms / 1e3)).c_str(), frags, si(frags / (g_ms / 1e3)).c_str());
   std::fflush(stdout);
 }
 
@@ -167,8 +168,9 @@ int main(int argc, char** argv) {
     std::printf("gfxsim functional path vs %s, LP_NUM_THREADS=1; %d replays x %d frames, first frame of each "
                 "replay left out; medians\n\n",
                 probe.gl_renderer().c_str(), opt.replays, opt.frames);
-    std::printf("| scene | size | frames timed | gfxsim ms/frame | llvmpipe ms/frame | ratio gfxsim/llvmpipe "
-                "| gfxsim triangles/frame | gfxsim Mtriangles/s | gfxsim fragments/frame | gfxsim Mfragments/s |\n");
+    std::printf("| scene | size | frames timed (gfxsim + llvmpipe) | gfxsim ms/frame | llvmpipe ms/frame "
+                "| ratio gfxsim/llvmpipe | gfxsim triangles/frame | gfxsim triangles/s | gfxsim fragments/frame "
+                "| gfxsim fragments/s |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     run_scene({"mesh bunny", bunny}, opt);
     run_scene({"fill 8 quads", fill}, opt);
