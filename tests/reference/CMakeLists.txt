@@ -3,7 +3,8 @@
 # command line (frames to PNG, --bench timing).
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 
-add_library(gfx_reference STATIC client_memory.cpp gl_dispatch.cpp reference_renderer.cpp replay_timing.cpp)
+add_library(gfx_reference STATIC client_memory.cpp gl_dispatch.cpp list_graph.cpp reference_renderer.cpp
+            replay_timing.cpp)
 target_include_directories(gfx_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Only libOSMesa: it carries its own GL entry points, and mixing in libGL
 # (glvnd) would route calls to another dispatch.
@@ -21,3 +22,4 @@ gfx_unit_test(gfx_reference_renderer_test SOURCES reference_renderer_test.cpp LI
 gfx_unit_test(gfx_osmesa_replay_test SOURCES osmesa_replay_test.cpp LIBS gfx_reference)
 add_dependencies(gfx_osmesa_replay_test gfx_osmesa_replay)
 gfx_unit_test(gfx_reference_fuzz_test SOURCES reference_fuzz_test.cpp LIBS gfx_reference)
+gfx_unit_test(gfx_list_graph_test SOURCES list_graph_test.cpp LIBS gfx_reference)

@@ -119,6 +119,36 @@ size_t call_lists_bytes(uint32_t type) {
   }
 }
 
+std::vector<uint32_t> decode_list_names(const Resolved& at, int64_t n, uint32_t type) {
+  const size_t each = call_lists_bytes(type);
+  if (!at.ptr) throw ReplayError("glCallLists: the list of names is a null pointer");
+  if (uint64_t(n) * each > at.available())
+    throw ReplayError(fmt::format("glCallLists: {} names of {} bytes need {} bytes, data block {} has {} from there",
+                                  n, each, uint64_t(n) * each, at.block->id, at.available()));
+  std::vector<uint32_t> names(static_cast<size_t>(n));
+  for (size_t k = 0; k < names.size(); ++k) {
+    const uint8_t* p = at.ptr + k * each;
+    uint32_t v = 0;
+    switch (type) {
+      case GL_BYTE: v = uint32_t(int32_t(int8_t(p[0]))); break;
+      case GL_SHORT: { int16_t x; std::memcpy(&x, p, 2); v = uint32_t(int32_t(x)); break; }
+      case GL_UNSIGNED_SHORT: { uint16_t x; std::memcpy(&x, p, 2); v = x; break; }
+      case GL_INT: case GL_UNSIGNED_INT: std::memcpy(&v, p, 4); break;
+      case GL_FLOAT: {
+        float f;
+        std::memcpy(&f, p, 4);
+        // Only whole names in range can name a list; anything else names none.
+        v = (f >= 0 && f < 4294967296.0f) ? uint32_t(f) : 0;
+        break;
+      }
+      default:  // GL_UNSIGNED_BYTE and GL_2/3/4_BYTES: big-endian bytes
+        for (size_t b = 0; b < each; ++b) v = (v << 8) | p[b];
+    }
+    names[k] = v;
+  }
+  return names;
+}
+
 namespace {
 
 int format_components(uint32_t format) {

@@ -99,6 +99,10 @@ IndexRange scan_indices(const Resolved& at, int64_t count, uint32_t type);
 
 // Bytes glCallLists reads per name for `type`; 0 for an invalid type.
 size_t call_lists_bytes(uint32_t type);
+// The `n` list names glCallLists reads at `at` (before the list base is
+// added), as GL converts them; throws ReplayError when they do not fit.
+// n > 0, call_lists_bytes(type) > 0.
+std::vector<uint32_t> decode_list_names(const Resolved& at, int64_t n, uint32_t type);
 
 // Bytes glTexImage2D reads for a width x height image of `format`/`type`
 // with GL's default unpack state (alignment 4, no row length or skips);

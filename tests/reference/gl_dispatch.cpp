@@ -34,7 +34,8 @@ constexpr CallId kRendererCalls[] = {
     CallId::glArrayElement,   CallId::glCallList,        CallId::glCallLists,
     CallId::glTexImage2D,     CallId::glEnableClientState, CallId::glDisableClientState,
     CallId::glEnable,         CallId::glDisable,           CallId::glNewList,
-    CallId::glEndList,
+    CallId::glEndList,        CallId::glListBase,          CallId::glGenLists,
+    CallId::glDeleteLists,
 };
 
 constexpr bool is_renderer_call(CallId id) {

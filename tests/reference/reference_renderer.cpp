@@ -52,6 +52,10 @@ GLint get_integer(GLenum pname) {
   return v;
 }
 
+// GL refuses most calls between an executed glBegin and glEnd; a query
+// (refused there too) tells whether a call is about to be refused.
+bool inside_begin_end() { return get_integer(GL_LIST_INDEX) == kUnset; }
+
 GLenum as_enum(const Call& c, size_t k) { return c.args[k].as_enum(); }
 GLint as_int(const Call& c, size_t k) { return static_cast<GLint>(c.args[k].as_int()); }
 
@@ -158,8 +162,15 @@ void ReferenceRenderer::track_list_compile(const Call& c) {
       "crash Mesa 22.3, so the reference refuses the trace";
   const auto refuse = [&] { throw ReplayError(fmt::format(kRefusal, trace::call_info(c.id).name)); };
   switch (c.id) {
+    case CallId::glListBase: compiling_body_.sets_base = true; break;
     case CallId::glCallList:
     case CallId::glCallLists: {
+      if (c.id == CallId::glCallList) {
+        compiling_body_.calls.push_back(GLuint(c.args[0].u));
+      } else if (c.args[0].as_int() > 0 && call_lists_bytes(as_enum(c, 1)) > 0) {
+        const auto names = decode_list_names(blocks_.resolve(c.args[2].ref), c.args[0].as_int(), as_enum(c, 1));
+        compiling_body_.relative_calls.insert(compiling_body_.relative_calls.end(), names.begin(), names.end());
+      }
       // glIsList is refused (false) between an executed glBegin and glEnd:
       // then, and for any glCallLists, count the call as one to a missing list.
       const bool missing = c.id == CallId::glCallLists ? c.args[0].as_int() > 0 : !glIsList(GLuint(c.args[0].u));
@@ -202,13 +213,34 @@ void ReferenceRenderer::run_renderer_call(const Call& c) {
       }
       return;
     case CallId::glCallList:
-      glCallList(GLuint(c.args[0].u));
+      call_list(c);
       if (lists_may_change_arrays_) sync_arrays(nullptr);
       return;
     case CallId::glCallLists:
       call_lists(c);
       if (lists_may_change_arrays_) sync_arrays(nullptr);
       return;
+    case CallId::glListBase:
+      if (list_calls_execute() && !inside_begin_end()) list_base_ = GLuint(c.args[0].u);
+      glListBase(GLuint(c.args[0].u));
+      return;
+    case CallId::glGenLists: {
+      const int64_t n = c.args[0].as_int();
+      if (n > kMaxGenLists)
+        throw ReplayError(fmt::format("glGenLists {}: over {} names (Mesa allocates every one)", n, kMaxGenLists));
+      const GLuint first = glGenLists(GLsizei(n));
+      if (first != 0 && n > 0) list_graph_.reserve(first, uint32_t(n));
+      return;
+    }
+    case CallId::glDeleteLists: {
+      const int64_t range = c.args[1].as_int();
+      if (range > kMaxDeleteRange)
+        throw ReplayError(fmt::format("glDeleteLists: a range of {} names is over {} (Mesa visits every name)",
+                                      range, kMaxDeleteRange));
+      if (range > 0 && !inside_begin_end()) list_graph_.erase(GLuint(c.args[0].u), uint64_t(range));
+      glDeleteLists(GLuint(c.args[0].u), GLsizei(range));
+      return;
+    }
     case CallId::glVertexPointer: set_pointer(c, ArrayKind::Vertex); return;
     case CallId::glNormalPointer: set_pointer(c, ArrayKind::Normal); return;
     case CallId::glColorPointer: set_pointer(c, ArrayKind::Color); return;
@@ -226,6 +258,10 @@ void ReferenceRenderer::run_renderer_call(const Call& c) {
         // Mesa does not refuse a negative first: it would read before the arrays.
         if (first < 0) throw ReplayError(fmt::format("glDrawArrays: first {} is negative", first));
         check_enabled_arrays(first, first + count - 1);
+        // Mesa draws them all at the current position, bounded by no data.
+        if (!arrays_[size_t(ArrayKind::Vertex)].enabled && count > kMaxArraylessVertices)
+          throw ReplayError(fmt::format("glDrawArrays: {} vertices with GL_VERTEX_ARRAY disabled, over {}", count,
+                                        kMaxArraylessVertices));
       }
       glDrawArrays(as_enum(c, 0), GLint(first), GLsizei(count));
       return;
@@ -242,23 +278,8 @@ void ReferenceRenderer::run_renderer_call(const Call& c) {
       return;
     }
     case CallId::glTexImage2D: tex_image_2d(c); return;
-    case CallId::glNewList: {
-      glNewList(GLuint(c.args[0].u), as_enum(c, 1));
-      // GL tells whether the list was opened (not between glBegin and glEnd,
-      // not nested, a valid name and mode).
-      const GLint index = get_integer(GL_LIST_INDEX);
-      if (index != kUnset && index != 0 && !compiling_list_) {
-        compiling_list_ = true;
-        list_calls_any_ = list_calls_inside_begin_ = list_calls_missing_ = list_begin_open_ = false;
-      }
-      return;
-    }
-    case CallId::glEndList: {
-      glEndList();
-      const GLint index = get_integer(GL_LIST_INDEX);
-      if (index == 0) compiling_list_ = list_calls_any_ = list_calls_inside_begin_ = list_calls_missing_ = list_begin_open_ = false;
-      return;
-    }
+    case CallId::glNewList: new_list(c); return;
+    case CallId::glEndList: end_list(); return;
     default:
       throw ReplayError(fmt::format("{}: the reference has no handler for this call",
                                     trace::call_info(c.id).name));
@@ -365,17 +386,56 @@ void ReferenceRenderer::draw_elements(const Call& c, bool ranged) {
   glDrawRangeElements(mode, start, end, GLsizei(count), type, at.ptr);
 }
 
+void ReferenceRenderer::new_list(const Call& c) {
+  glNewList(GLuint(c.args[0].u), as_enum(c, 1));
+  // GL tells whether the list was opened (not between glBegin and glEnd,
+  // not nested, a valid name and mode).
+  const GLint index = get_integer(GL_LIST_INDEX);
+  if (index == kUnset || index == 0 || compiling_list_) return;
+  compiling_list_ = true;
+  compiling_name_ = GLuint(index);
+  compiling_mode_ = GLuint(get_integer(GL_LIST_MODE));
+  compiling_body_ = {};
+  list_calls_any_ = list_calls_inside_begin_ = list_calls_missing_ = list_begin_open_ = false;
+}
+
+void ReferenceRenderer::end_list() {
+  glEndList();
+  if (!compiling_list_ || get_integer(GL_LIST_INDEX) != 0) return;
+  list_graph_.define(compiling_name_, std::move(compiling_body_));
+  compiling_body_ = {};
+  compiling_list_ = list_calls_any_ = list_calls_inside_begin_ = list_calls_missing_ = list_begin_open_ = false;
+}
+
+// Whether a glCallList now runs (and glListBase takes effect) rather than
+// only being compiled.
+bool ReferenceRenderer::list_calls_execute() const {
+  return !compiling_list_ || compiling_mode_ == GL_COMPILE_AND_EXECUTE;
+}
+
+void ReferenceRenderer::check_list_budget(const char* call, const std::vector<uint32_t>& names,
+                                          std::optional<uint32_t> add) {
+  if (!list_calls_execute()) return;
+  const uint64_t runs = list_graph_.executions(names, add, list_base_);
+  if (runs > kMaxListExecutions)
+    throw ReplayError(fmt::format(
+        "{}: the display lists it runs call each other so that over {} list executions would follow "
+        "(GL limits their nesting depth to 64, not their number); the reference refuses it",
+        call, kMaxListExecutions));
+  // A list that sets the base leaves it unknown to the reference.
+  if (runs > 0 && list_graph_.any_sets_base()) list_base_.reset();
+}
+
+void ReferenceRenderer::call_list(const Call& c) {
+  check_list_budget("glCallList", {GLuint(c.args[0].u)}, 0u);
+  glCallList(GLuint(c.args[0].u));
+}
+
 void ReferenceRenderer::call_lists(const Call& c) {
   const int64_t n = c.args[0].as_int();
   const GLenum type = as_enum(c, 1);
   const Resolved at = blocks_.resolve(c.args[2].ref);
-  const size_t each = call_lists_bytes(type);
-  if (n > 0 && each > 0) {
-    if (!at.ptr) throw ReplayError("glCallLists: the list of names is a null pointer");
-    if (uint64_t(n) * each > at.available())
-      throw ReplayError(fmt::format("glCallLists: {} names of {} bytes need {} bytes, data block {} has {} from there",
-                                    n, each, uint64_t(n) * each, at.block->id, at.available()));
-  }
+  if (n > 0 && call_lists_bytes(type) > 0) check_list_budget("glCallLists", decode_list_names(at, n, type), list_base_);
   glCallLists(GLsizei(n), type, at.ptr);
 }
 

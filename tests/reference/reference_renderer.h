@@ -17,11 +17,13 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "call.h"
 #include "client_memory.h"
+#include "list_graph.h"
 #include "image.h"
 #include "trace_io.h"
 
@@ -39,6 +41,13 @@ class ReferenceRenderer {
  public:
   // The largest window side (OSMesa's OSMESA_MAX_WIDTH / _HEIGHT).
   static constexpr int kMaxWindowSide = 16384;
+  // Limits on calls that would make Mesa run for minutes or take gigabytes
+  // (measured on Mesa 22.3: glGenLists(2e8) 10 GB, glDeleteLists(1, 2e9)
+  // 19 s, a 2e9-vertex glDrawArrays without arrays over 2 minutes).
+  static constexpr uint64_t kMaxListExecutions = uint64_t(1) << 22;  // per top-level call
+  static constexpr int64_t kMaxGenLists = int64_t(1) << 16;
+  static constexpr int64_t kMaxDeleteRange = int64_t(1) << 24;
+  static constexpr int64_t kMaxArraylessVertices = int64_t(1) << 24;
 
   // Throws std::runtime_error when OSMesa cannot create a context.
   explicit ReferenceRenderer(TraceSource source = {});
@@ -71,7 +80,12 @@ class ReferenceRenderer {
   void sync_arrays(const Resolved* candidate);
   void check_enabled_arrays(int64_t first, int64_t last) const;
   void draw_elements(const trace::Call& c, bool ranged);
+  void call_list(const trace::Call& c);
   void call_lists(const trace::Call& c);
+  void check_list_budget(const char* call, const std::vector<uint32_t>& names, std::optional<uint32_t> add);
+  bool list_calls_execute() const;
+  void new_list(const trace::Call& c);
+  void end_list();
   void tex_image_2d(const trace::Call& c);
   void track_list_compile(const trace::Call& c);
   [[noreturn]] void fail(const trace::Call& c, const std::string& what) const;
@@ -89,6 +103,11 @@ class ReferenceRenderer {
   // a list that did not exist and has a glBegin open, a mix Mesa 22.3
   // crashes on (see track_list_compile).
   bool compiling_list_ = false;
+  uint32_t compiling_name_ = 0;
+  uint32_t compiling_mode_ = 0;  // GL_COMPILE or GL_COMPILE_AND_EXECUTE
+  ListGraph::Body compiling_body_;
+  ListGraph list_graph_;
+  std::optional<uint32_t> list_base_ = 0;  // nullopt once a list may have set it
   bool list_calls_any_ = false;
   bool list_calls_inside_begin_ = false;
   bool list_calls_missing_ = false;

@@ -364,3 +364,38 @@ TEST(ReplayTiming, OneTimePerPresentAndMedian) {
 }
 
 }  // namespace
+
+namespace {
+
+// Calls that would make Mesa run for minutes or take gigabytes are refused.
+TEST(ReferenceRenderer, RunawayListsAndHugeCallsAreRefused) {
+  ReferenceRenderer r;
+  r.execute(window(8, 8));
+  // A list calling itself once runs 64 times (GL's nesting limit): fine.
+  r.execute(make_call(CallId::glNewList, {1, GL_COMPILE}));
+  r.execute(make_call(CallId::glCallList, {1}));
+  r.execute(make_call(CallId::glEndList));
+  EXPECT_NO_THROW(r.execute(make_call(CallId::glCallList, {1})));
+  // Calling itself twice would run 2^64 - 1 lists.
+  r.execute(make_call(CallId::glNewList, {2, GL_COMPILE}));
+  r.execute(make_call(CallId::glCallList, {2}));
+  r.execute(make_call(CallId::glCallList, {2}));
+  r.execute(make_call(CallId::glEndList));
+  expect_trace_error(r, make_call(CallId::glCallList, {2}), "list executions");
+  const uint8_t names[] = {2};
+  r.execute(make_data(1, ElemType::U8, names, 1));
+  expect_trace_error(r, make_call(CallId::glCallLists, {1, GL_UNSIGNED_BYTE, 1}), "list executions");
+  // glDeleteLists between glBegin and glEnd is refused by GL: list 2 stays.
+  r.execute(make_call(CallId::glBegin, {GL_POINTS}));
+  r.execute(make_call(CallId::glDeleteLists, {2, 1}));
+  expect_trace_error(r, make_call(CallId::glCallList, {2}), "list executions");
+  r.execute(make_call(CallId::glEnd));
+  r.execute(make_call(CallId::glDeleteLists, {2, 1}));
+  EXPECT_NO_THROW(r.execute(make_call(CallId::glCallList, {2})));
+  expect_trace_error(r, make_call(CallId::glGenLists, {70000}), "glGenLists 70000");
+  EXPECT_NO_THROW(r.execute(make_call(CallId::glGenLists, {256})));
+  expect_trace_error(r, make_call(CallId::glDeleteLists, {1, 1 << 30}), "glDeleteLists");
+  expect_trace_error(r, make_call(CallId::glDrawArrays, {GL_POINTS, 0, 1 << 25}), "GL_VERTEX_ARRAY disabled");
+}
+
+}  // namespace
