@@ -7,5 +7,5 @@ gfx_unit_test(gfx_pipeline_core_test
   LIBS gfx_pipeline)
 
 gfx_unit_test(gfx_pipeline_frontend_test
-  SOURCES frontend_test.cpp watertight_pipeline_test.cpp
+  SOURCES frontend_test.cpp watertight_pipeline_test.cpp hostile_test.cpp
   LIBS gfx_model)
