@@ -83,9 +83,9 @@ GoldenGroup random_sizes() {
 }
 
 GoldenGroup tiny() {
-  GoldenGroup g{"tiny", "piglit-style tiny triangles around pixel centres, 40 seeds", Tolerance::Exact, {}};
-  for (uint64_t seed = 1; seed <= 30; ++seed) g.traces.push_back(scene("tiny", 64, 64, seed, 2000));
-  for (uint64_t seed = 31; seed <= 40; ++seed) g.traces.push_back(scene("tiny", 97, 83, seed, 3000));
+  GoldenGroup g{"tiny", "piglit-style tiny triangles around pixel centres, 100 seeds", Tolerance::Exact, {}};
+  for (uint64_t seed = 1; seed <= 80; ++seed) g.traces.push_back(scene("tiny", 64, 64, seed, 2000));
+  for (uint64_t seed = 81; seed <= 100; ++seed) g.traces.push_back(scene("tiny", 97, 83, seed, 3000));
   return g;
 }
 
@@ -127,30 +127,31 @@ GoldenGroup polygons_flat() {
 
 GoldenGroup polygons_smooth() {
   return {"polygons_smooth", "every polygon mode, smooth and flat, glColor3ub, one draw per batch",
-          Tolerance::Exact, primitive_traces(scene_of(kPolygonModes, true), "polygons")};
+          Tolerance::Exact, primitive_traces(scene_of(kPolygonModes, true), "polygons"),
+          "triangle vertex order, clipped quad strips, byte colours"};
 }
 
 GoldenGroup polygons_smooth_float() {
   return {"polygons_smooth_float", "the same polygons with glColor3f colours (k/4096)", Tolerance::Exact,
-          primitive_traces(scene_of(kPolygonModes, false), "polygons")};
+          primitive_traces(scene_of(kPolygonModes, false), "polygons"), "triangle vertex order, clipped quad strips"};
 }
 
 GoldenGroup quads_merged() {
   PrimitiveSceneOptions o = scene_of({"GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON"}, false, {"GL_SMOOTH"});
   o.separate_draws = false;  // Mesa's per-draw quad split: any clipped vertex in the merged draw
   return {"quads_merged", "smooth quads, quad strips, polygons, consecutive batches merged by Mesa",
-          Tolerance::Exact, primitive_traces(o, "quads_merged")};
+          Tolerance::Exact, primitive_traces(o, "quads_merged"), "quad split per merged glBegin/glEnd draw"};
 }
 
 GoldenGroup sphere() {
-  GoldenGroup g{"sphere", "lit smooth UV sphere, depth-tested, 640x480", Tolerance::Lit, {}};
-  g.traces = {scene("sphere", 640, 480, 1, std::nullopt, 4)};
+  GoldenGroup g{"sphere", "lit smooth UV sphere, depth-tested, 640x480 and 333x211", Tolerance::Lit, {}};
+  g.traces = {scene("sphere", 640, 480, 1, std::nullopt, 4), scene("sphere", 333, 211, 1, 5000, 3)};
   return g;
 }
 
 GoldenGroup mesh() {
-  GoldenGroup g{"mesh_bunny", "lit smooth glmark2 bunny, depth-tested, 640x480", Tolerance::Lit, {}};
-  g.traces = {scene("mesh", 640, 480, 1, std::nullopt, 4)};
+  GoldenGroup g{"mesh_bunny", "lit smooth glmark2 bunny, depth-tested, 640x480 and 1280x720", Tolerance::Lit, {}};
+  g.traces = {scene("mesh", 640, 480, 1, std::nullopt, 4), scene("mesh", 1280, 720, 1, std::nullopt, 2)};
   return g;
 }
 

@@ -29,6 +29,9 @@ struct GoldenGroup {
   std::string what;  // one line for the table
   Tolerance tolerance;
   std::vector<GoldenTrace> traces;
+  // Non-empty: gfxsim does not meet the claim yet and its test is
+  // DISABLED_; says in a few words what differs.
+  std::string pending = {};
 };
 
 std::vector<GoldenGroup> golden_groups();

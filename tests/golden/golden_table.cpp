@@ -18,6 +18,16 @@ namespace {
 
 using namespace gfx::golden;
 
+// The claim the golden tests make for the group (golden_*_test.cpp).
+std::string claim(Tolerance t) {
+  switch (t) {
+    case Tolerance::Exact: return "0 differing";
+    case Tolerance::LinesPoints: return "max 1, < 0.1%";
+    case Tolerance::Lit: return "max 2, >= 45 dB";
+  }
+  return "";
+}
+
 std::string psnr_text(double db) { return std::isinf(db) ? "inf" : fmt::format("{:.1f}", db); }
 
 void print_row(const GoldenGroup& g) {
@@ -32,7 +42,8 @@ void print_row(const GoldenGroup& g) {
     total.add(r.diff);
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("| %s | %s | %zu | %llu | %llu | %llu (%.4f%%) | %d | %s | %.1f |\n", g.name.c_str(), g.what.c_str(),
+  std::printf("| %s | %s | %s | %zu | %llu | %llu | %llu (%.4f%%) | %d | %s | %.1f |\n", g.name.c_str(), g.what.c_str(),
+              (claim(g.tolerance) + (g.pending.empty() ? "" : " (DISABLED: " + g.pending + ")")).c_str(),
               g.traces.size(), static_cast<unsigned long long>(total.frames),
               static_cast<unsigned long long>(total.pixels), static_cast<unsigned long long>(total.differing_pixels),
               100 * total.differing_fraction(), total.max_abs_diff, psnr_text(total.min_psnr_db).c_str(), s);
@@ -55,8 +66,8 @@ int main(int argc, char** argv) {
     probe.execute(gfx::trace::make_call(gfx::trace::CallId::window, {1, 1}));
     std::printf("gfxsim functional path vs %s; CPU FMA: %s\n\n", probe.gl_renderer().c_str(),
                 gfx::cpu_has_fma() ? "yes" : "no (llvmpipe rounds differently: expect differences)");
-    std::printf("| group | what | traces | frames | pixels | differing pixels | max diff | min PSNR dB | time s |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| group | what | claim | traces | frames | pixels | differing pixels | max diff | min PSNR dB | time s |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     for (const auto& g : groups) print_row(g);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gfx_golden_table: error: %s\n", e.what());
