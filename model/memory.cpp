@@ -4,9 +4,19 @@
 
 namespace gfx {
 
+namespace {
+
+int log2_exact(uint64_t v) {
+  if (v == 0 || (v & (v - 1)) != 0) return -1;
+  return __builtin_ctzll(v);
+}
+
+}  // namespace
+
 Memory::Memory(std::string name, const MemoryParams& p, uint32_t burst_bytes)
     : name_(std::move(name)), p_(p), burst_bytes_(burst_bytes), clock_(p.clock_mhz * 1e6),
-      open_row_(static_cast<size_t>(p.banks), -1) {}
+      open_row_(static_cast<size_t>(p.banks), -1), row_shift_(log2_exact(static_cast<uint64_t>(p.row_bytes))),
+      bank_bits_(log2_exact(static_cast<uint64_t>(p.banks))), burst_shift_(log2_exact(burst_bytes)) {}
 
 uint64_t Memory::map_region(const std::string& region, uint64_t bytes) {
   // Regions are aligned to rows, so a region starts on a fresh row.
@@ -42,30 +52,42 @@ uint64_t Memory::region_base(const std::string& region) const {
 
 sc_time Memory::transfer(const MemAccess& a, uint64_t offset, uint64_t bytes, bool write) {
   (write ? stats_.bytes_written : stats_.bytes_read) += bytes;
-  double cycles = 0;
   const uint64_t row_bytes = static_cast<uint64_t>(p_.row_bytes);
   const uint64_t banks = static_cast<uint64_t>(p_.banks);
-  uint64_t done = 0;
-  while (done < bytes) {
-    // Where this piece of the (possibly strided) access lies.
-    const uint64_t pos = offset + done;
-    const uint64_t seg = pos / a.row_bytes, in_seg = pos % a.row_bytes;
-    const uint64_t addr = a.addr + seg * a.pitch + in_seg;
-    const uint64_t burst_end = (addr / burst_bytes_ + 1) * burst_bytes_;
-    const uint64_t n = std::min({bytes - done, a.row_bytes - in_seg, burst_end - addr});
-    const uint64_t bank = (addr / row_bytes) % banks;
-    const int64_t row = static_cast<int64_t>(addr / (row_bytes * banks));
-    ++stats_.bursts;
-    if (open_row_[bank] == row) {
-      ++stats_.row_hits;
-    } else {
-      ++stats_.row_misses;
-      open_row_[bank] = row;
-      cycles += static_cast<double>(p_.row_miss_cycles);
+  const bool fast = row_shift_ >= 0 && bank_bits_ >= 0 && burst_shift_ >= 0;
+  uint64_t misses = 0, bursts = 0;
+  // Walk the (possibly strided) access segment by segment, burst by burst.
+  uint64_t seg = offset / a.row_bytes, in_seg = offset % a.row_bytes;
+  uint64_t left = bytes;
+  while (left > 0) {
+    uint64_t addr = a.addr + seg * a.pitch + in_seg;
+    uint64_t seg_left = std::min<uint64_t>(a.row_bytes - in_seg, left);
+    left -= seg_left;
+    in_seg += seg_left;
+    while (seg_left > 0) {
+      const uint64_t burst_end = fast ? ((addr >> burst_shift_) + 1) << burst_shift_ : (addr / burst_bytes_ + 1) * burst_bytes_;
+      const uint64_t n = std::min(seg_left, burst_end - addr);
+      const uint64_t row_index = fast ? addr >> row_shift_ : addr / row_bytes;
+      const uint64_t bank = fast ? row_index & (banks - 1) : row_index % banks;
+      const int64_t row = static_cast<int64_t>(fast ? row_index >> bank_bits_ : row_index / banks);
+      ++bursts;
+      if (open_row_[bank] != row) {
+        ++misses;
+        open_row_[bank] = row;
+      }
+      addr += n;
+      seg_left -= n;
     }
-    cycles += static_cast<double>(n) / static_cast<double>(p_.bytes_per_cycle);
-    done += n;
+    if (in_seg == a.row_bytes) {
+      ++seg;
+      in_seg = 0;
+    }
   }
+  stats_.bursts += bursts;
+  stats_.row_misses += misses;
+  stats_.row_hits += bursts - misses;
+  const double cycles = static_cast<double>(misses * static_cast<uint64_t>(p_.row_miss_cycles)) +
+                        static_cast<double>(bytes) / static_cast<double>(p_.bytes_per_cycle);
   return clock_.cycles(cycles);
 }
 

@@ -60,6 +60,9 @@ class Memory {
   std::vector<Region> regions_;
   uint64_t next_base_ = 0;
   std::vector<int64_t> open_row_;
+  // log2 of row_bytes, banks and burst_bytes when they are powers of two
+  // (the common case, and the fast path), else -1.
+  int row_shift_, bank_bits_, burst_shift_;
   MemoryStats stats_;
 };
 

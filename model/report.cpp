@@ -51,6 +51,8 @@ void add_timing(nlohmann::json& j, const TimingResult& t) {
     for (const FrameTiming& ft : t.frames) {
       if (ft.index != f["index"].get<uint64_t>()) continue;
       f["cycles"] = ft.cycles;
+      f["render_cycles"] = ft.render_cycles;
+      f["stall_cycles"] = ft.stall;
       f["bottleneck"] = ft.bottleneck;
       f["rendered_at_us"] = ft.rendered_at_us;
       f["swapped_at_us"] = ft.swapped_at_us;
@@ -62,8 +64,10 @@ void add_timing(nlohmann::json& j, const TimingResult& t) {
   std::string bottleneck;
   double best = -1;
   for (const UnitTiming& u : t.units) {
-    units[u.name] = {{"clock_mhz", u.clock_mhz}, {"busy_cycles", u.busy_cycles}, {"stall_cycles", u.stall_cycles},
-                     {"idle_cycles", u.idle_cycles}, {"utilization", u.utilization}, {"items", u.items}};
+    units[u.name] = {{"clock_mhz", u.clock_mhz},       {"busy_cycles", u.busy_cycles},
+                     {"stall_cycles", u.stall_cycles}, {"blocked_cycles", u.blocked_cycles},
+                     {"idle_cycles", u.idle_cycles},   {"utilization", u.utilization},
+                     {"items", u.items}};
     if (u.name != "video" && u.name != "cpu" && u.utilization > best) {
       best = u.utilization;
       bottleneck = u.name;
@@ -105,12 +109,13 @@ void timing_text(const nlohmann::json& j, std::string& out) {
   out += fmt::format("\ntiming: {:.0f} GPU cycles at {} MHz ({:.3f} ms simulated); bottleneck {}\n",
                      j["total"]["cycles"].get<double>(), j["gpu_clock_mhz"].get<double>(),
                      j["total"]["simulated_us"].get<double>() / 1000, j["bottleneck"].get<std::string>());
-  out += fmt::format("\n  {:<20} {:>9} {:>16} {:>16} {:>16} {:>7} {:>10}\n", "unit", "MHz", "busy cycles",
-                     "stall cycles", "idle cycles", "util", "items");
+  out += fmt::format("\n  {:<18} {:>6} {:>14} {:>14} {:>14} {:>14} {:>7} {:>9}\n", "unit", "MHz", "busy",
+                     "stall (mem)", "blocked (out)", "idle", "util", "items");
   for (const auto& [name, u] : j["units"].items())
-    out += fmt::format("  {:<20} {:>9.0f} {:>16.0f} {:>16.0f} {:>16.0f} {:>6.1f}% {:>10}\n", name,
+    out += fmt::format("  {:<18} {:>6.0f} {:>14.0f} {:>14.0f} {:>14.0f} {:>14.0f} {:>6.1f}% {:>9}\n", name,
                        u["clock_mhz"].get<double>(), u["busy_cycles"].get<double>(), u["stall_cycles"].get<double>(),
-                       u["idle_cycles"].get<double>(), 100 * u["utilization"].get<double>(), u["items"].get<uint64_t>());
+                       u["blocked_cycles"].get<double>(), u["idle_cycles"].get<double>(),
+                       100 * u["utilization"].get<double>(), u["items"].get<uint64_t>());
   for (const char* bus : {"bus", "fb_bus"}) {
     if (!j.contains(bus)) continue;
     const auto& b = j[bus];
@@ -132,11 +137,11 @@ void timing_text(const nlohmann::json& j, std::string& out) {
                      v["width"].get<int>(), v["height"].get<int>(), v["htotal"].get<int>(), v["vtotal"].get<int>(),
                      v["pixel_clock_mhz"].get<double>(), v["refresh_hz"].get<double>(), v["refreshes"].get<uint64_t>(),
                      v["underruns"].get<uint64_t>());
-  out += "\n  frame        cycles  bottleneck       rendered us    swapped us      shown us\n";
+  out += "\n  frame        cycles  render cycles  bottleneck       rendered us    swapped us      shown us\n";
   for (const auto& f : j["frames"]) {
     if (!f.contains("cycles")) continue;
-    out += fmt::format("  {:>5} {:>13.0f}  {:<14} {:>13.1f} {:>13.1f} {:>13.1f}\n", f["index"].get<uint64_t>(),
-                       f["cycles"].get<double>(), f["bottleneck"].get<std::string>(),
+    out += fmt::format("  {:>5} {:>13.0f} {:>14.0f}  {:<14} {:>13.1f} {:>13.1f} {:>13.1f}\n", f["index"].get<uint64_t>(),
+                       f["cycles"].get<double>(), f["render_cycles"].get<double>(), f["bottleneck"].get<std::string>(),
                        f["rendered_at_us"].get<double>(), f["swapped_at_us"].get<double>(),
                        f["shown_at_us"].get<double>());
   }

@@ -39,7 +39,7 @@ struct FrameRecord {
 struct UnitTiming {
   std::string name;
   double clock_mhz = 0;
-  double busy_cycles = 0, stall_cycles = 0, idle_cycles = 0;
+  double busy_cycles = 0, stall_cycles = 0, blocked_cycles = 0, idle_cycles = 0;
   double utilization = 0;  // busy / total
   uint64_t items = 0;
 };
@@ -63,11 +63,13 @@ struct BusTiming {
 struct FrameTiming {
   uint64_t index = 0;
   double cycles = 0;         // GPU cycles from the previous frame's end to this one's
+  double render_cycles = 0;  // GPU cycles from the previous swap (when the frame could start) to its end
   double rendered_at_us = 0; // in memory (the ROP's flush)
   double swapped_at_us = 0;  // on the front buffer
   double shown_at_us = 0;    // end of the first refresh that showed it
-  std::string bottleneck;    // the unit busiest during the frame
-  std::map<std::string, double> busy;  // per unit, cycles of its clock, during the frame
+  std::string bottleneck;    // the unit busy or waiting for memory the longest during the frame
+  std::map<std::string, double> busy;   // per unit, cycles of its clock, during the frame
+  std::map<std::string, double> stall;  // per unit: waiting for memory or the display
 };
 
 struct TimingResult {

@@ -22,19 +22,29 @@ int SystemBus::master(const std::string& name) {
   return static_cast<int>(stats_.size() - 1);
 }
 
-sc_time SystemBus::read(int m, const MemAccess& a, sc_time at) {
-  if (a.bytes() == 0) return at;
+namespace {
+
+uint64_t total_bytes(const std::vector<MemAccess>& a) {
+  uint64_t n = 0;
+  for (const MemAccess& x : a) n += x.bytes();
+  return n;
+}
+
+}  // namespace
+
+sc_time SystemBus::read(int m, const std::vector<MemAccess>& a, sc_time at) {
+  if (total_bytes(a) == 0) return at;
   sc_core::sc_event finished;
   sc_time finish_time;
-  queues_[m].requests.push_back(Request{a, false, at, 0, &finished, &finish_time});
+  queues_[m].requests.push_back(Request{a, false, at, 0, 0, &finished, &finish_time});
   ++stats_[m].requests;
   request_.notify(sc_core::SC_ZERO_TIME);
   sc_core::wait(finished);
   return finish_time;
 }
 
-sc_time SystemBus::write(int m, const MemAccess& a, sc_time at) {
-  if (a.bytes() == 0) return at;
+sc_time SystemBus::write(int m, const std::vector<MemAccess>& a, sc_time at) {
+  if (total_bytes(a) == 0) return at;
   MasterQueue& q = queues_[m];
   sc_time accepted = at;
   if (q.posted >= p_.write_buffer) {
@@ -44,7 +54,7 @@ sc_time SystemBus::write(int m, const MemAccess& a, sc_time at) {
     }
     accepted = std::max(at, sc_core::sc_time_stamp());
   }
-  q.requests.push_back(Request{a, true, accepted, 0, nullptr, nullptr});
+  q.requests.push_back(Request{a, true, accepted, 0, 0, nullptr, nullptr});
   ++q.posted;
   ++stats_[m].requests;
   request_.notify(sc_core::SC_ZERO_TIME);
@@ -108,9 +118,20 @@ int SystemBus::choose(const sc_time& now) {
 void SystemBus::grant(int m, const sc_time& now) {
   MasterQueue& q = queues_[m];
   Request& r = q.requests.front();
-  const uint64_t total = r.access.bytes();
-  const uint64_t bytes = std::min(chunk_bytes_, total - r.done);
-  const sc_time mem = memory_.transfer(r.access, r.done, bytes, r.write);
+  // One chunk, across as many of the request's accesses as it reaches.
+  uint64_t bytes = 0;
+  sc_time mem;
+  while (bytes < chunk_bytes_ && r.current < r.accesses.size()) {
+    const MemAccess& a = r.accesses[r.current];
+    const uint64_t n = std::min(chunk_bytes_ - bytes, a.bytes() - r.offset);
+    if (n > 0) mem += memory_.transfer(a, r.offset, n, r.write);
+    bytes += n;
+    r.offset += n;
+    if (r.offset >= a.bytes()) {
+      ++r.current;
+      r.offset = 0;
+    }
+  }
   const double bus_cycles = std::ceil(static_cast<double>(bytes) / static_cast<double>(p_.width_bytes));
   sc_time d = std::max(mem, clock_.cycles(bus_cycles));
   if (d == sc_core::SC_ZERO_TIME) d = ps(1);
@@ -123,8 +144,7 @@ void SystemBus::grant(int m, const sc_time& now) {
   if (timeline_) timeline_->grant(name(), s.name, now, now + d);
   bus_free_ = now + d;
   last_granted_ = m;
-  r.done += bytes;
-  if (r.done < total) {
+  if (r.current < r.accesses.size()) {
     r.stamp = bus_free_;  // the rest may follow at once, if it wins again
     return;
   }

@@ -6,7 +6,8 @@
 // the arbiter grants in time order, and among requests waiting at the same
 // time by the configured policy (round robin, fixed priority, weighted
 // round robin). A grant moves one chunk (bus.chunk_bytes at approx
-// fidelity, one burst at detailed), taking max(bus cycles, memory time)
+// fidelity, one burst at detailed: bursts are not interleaved on the bus),
+// taking max(bus cycles, memory time)
 // including row misses; a long request is re-arbitrated between chunks.
 // Reads block the master until the data has arrived (memory latency
 // included); writes are posted into a per-master write buffer and block
@@ -40,8 +41,10 @@ class SystemBus : public sc_core::sc_module, public BusPort {
   SystemBus(sc_core::sc_module_name name, const BusParams& p, bool detailed, Memory& memory);
 
   int master(const std::string& name) override;
-  sc_time read(int master, const MemAccess& a, sc_time at) override;
-  sc_time write(int master, const MemAccess& a, sc_time at) override;
+  using BusPort::read;
+  using BusPort::write;
+  sc_time read(int master, const std::vector<MemAccess>& a, sc_time at) override;
+  sc_time write(int master, const std::vector<MemAccess>& a, sc_time at) override;
 
   const std::vector<BusMasterStats>& masters() const { return stats_; }
   sc_time busy_time() const { return busy_; }
@@ -51,10 +54,11 @@ class SystemBus : public sc_core::sc_module, public BusPort {
 
  private:
   struct Request {
-    MemAccess access;
+    std::vector<MemAccess> accesses;
     bool write = false;
-    sc_time stamp;      // when the next chunk may start
-    uint64_t done = 0;  // bytes moved so far
+    sc_time stamp;        // when the next chunk may start
+    size_t current = 0;   // access being moved
+    uint64_t offset = 0;  // bytes of it moved so far
     sc_core::sc_event* finished = nullptr;  // reads: notified when the data is there
     sc_time* finish_time = nullptr;
   };

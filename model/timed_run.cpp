@@ -81,10 +81,10 @@ struct Top {
         setup("setup", gpu, quantum, c.setup,
               c.raster.fill_convention == "top_left" ? FillConvention::TopLeft : FillConvention::BottomLeft),
         raster("raster", gpu, quantum, c.raster, grain),
-        depth("depth", gpu, quantum, c.depth, c.rop.clear_bytes_per_cycle, fb_port(), fb.layout()),
+        depth("depth", gpu, quantum, c.depth, c.rop.clear_bytes_per_cycle, fb_port(), fb.layout(), grain),
         fragment("fragment", gpu, quantum, c.fragment),
         aa("aa", gpu, quantum),
-        rop("rop", gpu, quantum, c.rop, fb_port(), fb.layout()),
+        rop("rop", gpu, quantum, c.rop, fb_port(), fb.layout(), grain),
         video("video", c.display, fb_port(), fb, quantum) {
     dp.connect(&doorbell, &commands);
     vertex.connect(&commands, &prims_clip);
@@ -133,8 +133,9 @@ UnitTiming unit_timing(TimedUnit& u, const sc_time& total) {
   t.clock_mhz = u.clock().hz() / 1e6;
   t.busy_cycles = u.clock().to_cycles(u.times().busy);
   t.stall_cycles = u.clock().to_cycles(u.times().stall);
+  t.blocked_cycles = u.clock().to_cycles(u.times().blocked);
   const double all = u.clock().to_cycles(total);
-  t.idle_cycles = std::max(0.0, all - t.busy_cycles - t.stall_cycles);
+  t.idle_cycles = std::max(0.0, all - t.busy_cycles - t.stall_cycles - t.blocked_cycles);
   t.utilization = all > 0 ? t.busy_cycles / all : 0;
   t.items = u.times().items;
   return t;
@@ -191,11 +192,12 @@ RunResult run_timed(const RunOptions& opt, Config& config, Diagnostics& diag) {
   // for the next frame, so the snapshot is that frame's).
   struct Mark {
     StatTable stats;
-    std::vector<sc_time> busy;
+    std::vector<sc_time> busy, stall;
     sc_time at;
   };
   std::vector<Mark> marks;
-  Mark last{stat_table(top->pipeline_stats()), std::vector<sc_time>(top->units().size()), sc_core::SC_ZERO_TIME};
+  Mark last{stat_table(top->pipeline_stats()), std::vector<sc_time>(top->units().size()),
+            std::vector<sc_time>(top->units().size()), sc_core::SC_ZERO_TIME};
   std::vector<FrameTiming> timings;
   bool pipeline_done = false;
   sc_time end_time;
@@ -204,21 +206,27 @@ RunResult run_timed(const RunOptions& opt, Config& config, Diagnostics& diag) {
 
   top->rop.on_present = [&](uint64_t frame, sc_time done) {
     top->fb.request_swap(frame, done);
-    Mark m{stat_table(top->pipeline_stats()), {}, done};
-    for (TimedUnit* u : top->units()) m.busy.push_back(u->times().busy);
+    Mark m{stat_table(top->pipeline_stats()), {}, {}, done};
+    for (TimedUnit* u : top->units()) {
+      m.busy.push_back(u->times().busy);
+      m.stall.push_back(u->times().stall);
+    }
     FrameTiming ft;
     ft.index = frame;
     ft.cycles = top->gpu.to_cycles(done - last.at);
+    const sc_time start = frame == 0 ? sc_core::SC_ZERO_TIME : top->fb.swapped_at(frame - 1);
+    ft.render_cycles = top->gpu.to_cycles(done - std::min(done, start));
     ft.rendered_at_us = us(done);
     const auto units = top->units();
-    double best = -1;
+    sc_time best;
     for (size_t i = 0; i < units.size(); ++i) {
-      if (units[i] == &top->video || units[i] == top->cpu.get()) continue;
-      const double c = units[i]->clock().to_cycles(m.busy[i] - last.busy[i]);
-      ft.busy[units[i]->name()] = c;
-      const double share = c / std::max(1e-9, top->gpu.to_cycles(done - last.at) * units[i]->clock().hz() / top->gpu.hz());
-      if (share > best) {
-        best = share;
+      // The display processor's stall is the wait for the swap, not work.
+      if (units[i] == &top->video || units[i] == top->cpu.get() || units[i] == &top->dp) continue;
+      const sc_time busy = m.busy[i] - last.busy[i], stall = m.stall[i] - last.stall[i];
+      ft.busy[units[i]->name()] = units[i]->clock().to_cycles(busy);
+      ft.stall[units[i]->name()] = units[i]->clock().to_cycles(stall);
+      if (busy + stall > best) {
+        best = busy + stall;
         ft.bottleneck = units[i]->name();
       }
     }

@@ -62,7 +62,7 @@ struct SimParams {
     v.field("mode", mode, {"timed", "functional"},
             "timed: the SystemC model with cycles, bandwidth and scan-out; functional: frames and counters only");
     v.field("fidelity", fidelity, {"approx", "detailed"},
-            "work-item grain: approx (batches of primitives and blocks, bus chunks) or detailed (one block, one burst)");
+            "work-item grain: approx (batches of primitives and blocks, bus chunks) or detailed (one primitive, one block, one bus burst)");
     v.field("quantum_ns", quantum_ns, 1, 1e9, "ns", "how far a unit may run ahead of SystemC's time before it yields");
     v.field("gpu_clock_mhz", gpu_clock_mhz, 1, 1e5, "MHz", "clock of the display processor and the pipeline units");
   }
@@ -92,7 +92,7 @@ struct MemoryParams {
   int64_t cas_cycles = 14;
   int64_t row_miss_cycles = 28;
   int64_t ring_kib = 1024;
-  int64_t vertex_heap_kib = 65536;
+  int64_t vertex_heap_kib = 16384;
   void visit(ParamVisitor& v) {
     v.field("frame_buffer", frame_buffer, {"system", "dedicated"},
             "where colour and depth buffers live: system memory, or a memory of their own on its own bus");
@@ -124,7 +124,7 @@ struct BusParams {
   void visit(ParamVisitor& v) {
     v.field("width_bytes", width_bytes, 1, 4096, "B", "bytes moved per bus cycle");
     v.field("clock_mhz", clock_mhz, 1, 1e5, "MHz", "bus clock");
-    v.field("burst_bytes", burst_bytes, 4, 4096, "B", "bytes of one burst (the detailed grain of arbitration)");
+    v.field("burst_bytes", burst_bytes, 4, 4096, "B", "bytes of one memory burst (row hits are decided per burst)");
     v.field("chunk_bytes", chunk_bytes, 4, 1 << 20, "B", "bytes granted at once at approx fidelity");
     v.field("arbitration", arbitration, {"round_robin", "fixed_priority", "weighted"},
             "who gets the bus when several masters wait");
@@ -187,12 +187,12 @@ struct VertexParams {
   static constexpr const char* kUnit = "vertex";
   double cycles_per_vertex = 4, cycles_per_light = 8;
   int64_t cache_entries = 32;
-  int64_t batch_vertices = 256;
+  int64_t batch_vertices = 32;
   void visit(ParamVisitor& v) {
     v.field("cycles_per_vertex", cycles_per_vertex, 0, 1e6, "cycles", "transform of one vertex");
     v.field("cycles_per_light", cycles_per_light, 0, 1e6, "cycles", "lighting of one vertex by one light");
     v.field("cache_entries", cache_entries, 0, 1 << 16, "vertices", "post-transform cache (FIFO replacement; 0 = none)");
-    v.field("batch_vertices", batch_vertices, 1, 1 << 20, "vertices", "vertices fetched per bus request at approx fidelity");
+    v.field("batch_vertices", batch_vertices, 1, 1 << 20, "vertices", "positions whose vertex data one bus request fetches");
   }
 };
 
@@ -210,8 +210,10 @@ struct SetupParams {
 struct DepthParams {
   static constexpr const char* kUnit = "depth";
   double cycles_per_block = 1;
-  int64_t tile_w = 8, tile_h = 8, cache_tiles = 16;
+  int64_t tile_w = 8, tile_h = 8, cache_tiles = 64, prefetch_blocks = 16;
   void visit(ParamVisitor& v) {
+    v.field("prefetch_blocks", prefetch_blocks, 1, 1 << 16, "blocks",
+            "blocks read ahead: their tile misses go to memory as one request");
     v.field("cycles_per_block", cycles_per_block, 0, 1e6, "cycles", "depth test of one 4x4 block");
     v.field("tile_w", tile_w, 4, 256, "pixels", "width of a depth cache tile");
     v.field("tile_h", tile_h, 1, 256, "pixels", "height of a depth cache tile");
@@ -230,8 +232,10 @@ struct FragmentParams {
 struct RopParams {
   static constexpr const char* kUnit = "rop";
   double cycles_per_block = 1, blend_cycles_per_block = 2, clear_bytes_per_cycle = 64;
-  int64_t tile_w = 8, tile_h = 8, cache_tiles = 16;
+  int64_t tile_w = 8, tile_h = 8, cache_tiles = 64, prefetch_blocks = 16;
   void visit(ParamVisitor& v) {
+    v.field("prefetch_blocks", prefetch_blocks, 1, 1 << 16, "blocks",
+            "blocks read ahead: their tile misses go to memory as one request");
     v.field("cycles_per_block", cycles_per_block, 0, 1e6, "cycles", "writing one 4x4 block");
     v.field("blend_cycles_per_block", blend_cycles_per_block, 0, 1e6, "cycles", "blending one 4x4 block");
     v.field("clear_bytes_per_cycle", clear_bytes_per_cycle, 1, 1e6, "B/cycle", "clear rate of colour and depth");

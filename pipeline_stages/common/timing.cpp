@@ -13,7 +13,10 @@ Clock::Clock(double hz) : hz_(hz), period_ps_(static_cast<uint64_t>(std::llround
   if (period_ps_ == 0) period_ps_ = 1;
 }
 
-sc_time Clock::cycles(double n) const { return ps(static_cast<uint64_t>(std::llround(n * static_cast<double>(period_ps_)))); }
+sc_time Clock::cycles(double n) const {
+  const double v = n * static_cast<double>(period_ps_);
+  return ps(v > 0 ? static_cast<uint64_t>(v + 0.5) : 0);
+}
 
 double Clock::to_cycles(const sc_time& t) const { return static_cast<double>(to_ps(t)) / static_cast<double>(period_ps_); }
 
@@ -32,6 +35,13 @@ void TimedUnit::work(double cycles) {
 void TimedUnit::stall_until(const sc_time& t) {
   if (t > local_) {
     times_.stall += t - local_;
+    local_ = t;
+  }
+}
+
+void TimedUnit::blocked_until(const sc_time& t) {
+  if (t > local_) {
+    times_.blocked += t - local_;
     local_ = t;
   }
 }

@@ -40,16 +40,17 @@ class Clock {
   uint64_t period_ps_;
 };
 
-inline sc_time ps(uint64_t v) { return sc_time(static_cast<double>(v), sc_core::SC_PS); }
+inline sc_time ps(uint64_t v) { return sc_time::from_value(v); }  // the time resolution is 1 ps
 inline uint64_t to_ps(const sc_time& t) { return t.value(); }  // resolution is 1 ps
 
 class Timeline;
 
-// Busy, stall and idle time of one unit. Busy: working on an item. Stall:
-// blocked by its output (a full FIFO) or its memory (a bus transaction).
-// Idle: waiting for input. Counted in the unit's own clock at the end.
+// Where one unit's time went. Busy: working on an item. Stall: waiting
+// for memory (a bus transaction) or the display (a swap). Blocked: its
+// output FIFO was full (a unit further down is the limit). Idle: waiting
+// for input; the rest of the time, computed at the end.
 struct UnitTimes {
-  sc_time busy, stall;
+  sc_time busy, stall, blocked;
   uint64_t items = 0;
 };
 
@@ -64,8 +65,10 @@ class TimedUnit : public sc_core::sc_module {
 
   // `cycles` of work on the current item.
   void work(double cycles);
-  // Blocked (output or memory) until `t`.
+  // Waiting for memory or the display until `t`.
   void stall_until(const sc_time& t);
+  // Output FIFO full until `t`.
+  void blocked_until(const sc_time& t);
   // Waiting for input until `t`.
   void idle_until(const sc_time& t);
   // After a blocking SystemC wait: catch up with SystemC's time.
@@ -106,6 +109,9 @@ class TimedFifo {
   // Blocks (idle) until an item is there; the consumer starts it at
   // max(consumer time, item ready).
   T get(TimedUnit& consumer);
+  // The next item if one is already in the FIFO (a unit reading ahead into
+  // its own queue), else nullptr; take it with get().
+  const T* peek() const { return q_.empty() ? nullptr : &q_.front().item; }
 
   const std::string& name() const { return name_; }
   size_t depth() const { return depth_; }
@@ -171,7 +177,7 @@ void TimedFifo<T>::put(TimedUnit& producer, T item) {
   }
   sc_time entry = producer.local_time();
   if (pushed_ >= depth_) entry = std::max(entry, pop_time_[pushed_ % depth_]);
-  producer.stall_until(entry);
+  producer.blocked_until(entry);
   q_.push_back(Entry{std::move(item), entry});
   ++pushed_;
   if (timeline_) timeline_->counter(name_, entry, static_cast<int64_t>(q_.size()));
@@ -225,11 +231,13 @@ class BusPort {
   // The id of a named master ("depth", "color", ...), registered on first use.
   virtual int master(const std::string& name) = 0;
   // Blocking read issued at `at` (>= SystemC's time): returns when the data
-  // has arrived, with that time.
-  virtual sc_time read(int master, const MemAccess& a, sc_time at) = 0;
+  // has arrived, with that time. Several accesses make one request.
+  virtual sc_time read(int master, const std::vector<MemAccess>& a, sc_time at) = 0;
   // Posted write issued at `at`: returns the time it was accepted (later
   // than `at` only when the master's write buffer was full).
-  virtual sc_time write(int master, const MemAccess& a, sc_time at) = 0;
+  virtual sc_time write(int master, const std::vector<MemAccess>& a, sc_time at) = 0;
+  sc_time read(int master, const MemAccess& a, sc_time at) { return read(master, std::vector<MemAccess>{a}, at); }
+  sc_time write(int master, const MemAccess& a, sc_time at) { return write(master, std::vector<MemAccess>{a}, at); }
 };
 
 }  // namespace gfx

@@ -41,6 +41,20 @@ class PipelineUnit : public TimedUnit {
     out_->put(*this, std::move(w));
     sync_if_needed();
   }
+  // `first` and the block batches already waiting behind it, up to
+  // `max_blocks` blocks: what a unit that reads ahead has in its queue.
+  std::vector<Work> gather_blocks(Work first, size_t max_blocks) {
+    std::vector<Work> group;
+    size_t blocks = first.blocks.size();
+    group.push_back(std::move(first));
+    while (blocks < max_blocks) {
+      const Work* next = in_->peek();
+      if (!next || next->kind != WorkKind::Blocks || next->state != group.back().state) break;
+      blocks += next->blocks.size();
+      group.push_back(take());
+    }
+    return group;
+  }
   WorkFifo* in_ = nullptr;
   WorkFifo* out_ = nullptr;
 };

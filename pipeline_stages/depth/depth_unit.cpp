@@ -1,13 +1,15 @@
 #include "depth_unit.h"
 
+#include <algorithm>
+
 #include "common/draw_rects.h"
 #include "common/fp_env.h"
 
 namespace gfx {
 
 DepthUnit::DepthUnit(sc_core::sc_module_name name, const Clock& clock, sc_time quantum, const DepthParams& p,
-                     double clear_bytes_per_cycle, BusPort& bus, const FrameLayout& fb)
-    : PipelineUnit(name, clock, quantum), p_(p), clear_rate_(clear_bytes_per_cycle), bus_(bus),
+                     double clear_bytes_per_cycle, BusPort& bus, const FrameLayout& fb, const Grain& grain)
+    : PipelineUnit(name, clock, quantum), p_(p), grain_(grain), clear_rate_(clear_bytes_per_cycle), bus_(bus),
       master_(bus.master("depth")), fb_(fb),
       cache_(static_cast<int>(p.tile_w), static_cast<int>(p.tile_h), static_cast<int>(p.cache_tiles)) {
   SC_THREAD(run);
@@ -21,27 +23,48 @@ void DepthUnit::flush() {
   for (int64_t t : cache_.flush()) write_back(t);
 }
 
-void DepthUnit::blocks(Work& w) {
-  if (!w.state->depth.test_enabled) return;  // bypassed: costs nothing
+void DepthUnit::blocks(std::vector<Work>& group) {
+  const RenderState& state = *group.front().state;
+  if (!state.depth.test_enabled) return;  // bypassed: costs nothing
   const DenormalsAreZero daz;
-  core_.set_state(w.state->depth);
+  core_.set_state(state.depth);
   const DepthSurface z = fb_.depth();
-  const auto& setups = *w.setups;
-  size_t kept = 0;
-  for (BlockWork& bw : w.blocks) {
-    FragmentBlock& b = bw.block;
-    const TileCache::Access a = cache_.access(b.x, b.y, w.state->depth.write_mask);
-    if (!a.hit) {
-      if (a.evict_dirty) write_back(a.evicted_tile);
-      const MemAccess tile = cache_.tile_access(cache_.tile_of(b.x, b.y), fb_.depth_addr, fb_.pitch, 4, fb_.width, fb_.height);
-      stall_until(bus_.read(master_, tile, local_time()));
+  const auto tile = [&](int64_t t) { return cache_.tile_access(t, fb_.depth_addr, fb_.pitch, 4, fb_.width, fb_.height); };
+  std::vector<MemAccess> reads, writes;
+  const size_t window = static_cast<size_t>(p_.prefetch_blocks);
+  // Blocks in order across the group, `window` at a time: their misses,
+  // one request, then the tests.
+  std::vector<std::pair<Work*, size_t>> pending;
+  const auto run_window = [&] {
+    for (auto [w, k] : pending) {
+      const FragmentBlock& b = w->blocks[k].block;
+      const TileCache::Access a = cache_.access(b.x, b.y, state.depth.write_mask);
+      if (a.hit) continue;
+      if (a.evict_dirty) writes.push_back(tile(a.evicted_tile));
+      reads.push_back(tile(cache_.tile_of(b.x, b.y)));
     }
-    fragment_.compute_depth(setups[bw.primitive], b);
-    core_.test(b, z);
-    work(p_.cycles_per_block);
-    if (b.mask != 0) w.blocks[kept++] = bw;
-  }
-  w.blocks.resize(kept);
+    if (!writes.empty()) bus_.write(master_, writes, local_time());
+    if (!reads.empty()) stall_until(bus_.read(master_, reads, local_time()));
+    reads.clear();
+    writes.clear();
+    work(p_.cycles_per_block * static_cast<double>(pending.size()));
+    for (auto [w, k] : pending) {
+      BlockWork& bw = w->blocks[k];
+      fragment_.compute_depth((*w->setups)[bw.primitive], bw.block);
+      core_.test(bw.block, z);
+    }
+    pending.clear();
+  };
+  for (Work& w : group)
+    for (size_t k = 0; k < w.blocks.size(); ++k) {
+      pending.emplace_back(&w, k);
+      if (pending.size() >= window) run_window();
+    }
+  if (!pending.empty()) run_window();
+  // Fully hidden blocks go no further.
+  for (Work& w : group)
+    w.blocks.erase(std::remove_if(w.blocks.begin(), w.blocks.end(), [](const BlockWork& b) { return b.block.mask == 0; }),
+                   w.blocks.end());
 }
 
 void DepthUnit::clear(const Work& w) {
@@ -62,10 +85,13 @@ void DepthUnit::run() {
   while (true) {
     Work w = take();
     switch (w.kind) {
-      case WorkKind::Blocks:
-        blocks(w);
-        if (w.blocks.empty()) continue;
-        break;
+      case WorkKind::Blocks: {
+        std::vector<Work> group = gather_blocks(std::move(w), static_cast<size_t>(p_.prefetch_blocks));
+        blocks(group);
+        for (Work& g : group)
+          if (!g.blocks.empty()) give(std::move(g));
+        continue;
+      }
       case WorkKind::Clear: clear(w); break;
       case WorkKind::Present: case WorkKind::Sync: case WorkKind::End: flush(); break;
       case WorkKind::Resize: cache_.invalidate(); break;

@@ -5,7 +5,9 @@
 // Fidelity note: a tile (depth.tile_w x depth.tile_h pixels, 4 bytes each)
 // is read on a miss and written back when a dirty one is evicted or at the
 // end of the frame (write-back, LRU). With the depth test off the unit is
-// bypassed: no cycles, no traffic. glDepthMask(GL_FALSE) still reads.
+// bypassed: no cycles, no traffic. glDepthMask(GL_FALSE) still reads. The
+// unit reads ahead depth.prefetch_blocks blocks: their tile misses are one
+// bus request (their evictions one posted write), at both fidelities.
 // Clears write the cleared rectangle at rop.clear_bytes_per_cycle.
 #pragma once
 
@@ -22,7 +24,7 @@ class DepthUnit : public PipelineUnit {
  public:
   SC_HAS_PROCESS(DepthUnit);
   DepthUnit(sc_core::sc_module_name name, const Clock& clock, sc_time quantum, const DepthParams& p,
-            double clear_bytes_per_cycle, BusPort& bus, const FrameLayout& fb);
+            double clear_bytes_per_cycle, BusPort& bus, const FrameLayout& fb, const Grain& grain);
   DepthCore& core() { return core_; }
   const TileCache& cache() const { return cache_; }
   const ClearStats& clear_stats() const { return clear_stats_; }
@@ -30,12 +32,13 @@ class DepthUnit : public PipelineUnit {
 
  private:
   void run();
-  void blocks(Work& w);
+  void blocks(std::vector<Work>& group);
   void clear(const Work& w);
   void flush();
   void write_back(int64_t tile);
 
   DepthParams p_;
+  Grain grain_;
   double clear_rate_;
   BusPort& bus_;
   int master_;

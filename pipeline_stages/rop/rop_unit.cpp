@@ -5,40 +5,53 @@
 namespace gfx {
 
 RopUnit::RopUnit(sc_core::sc_module_name name, const Clock& clock, sc_time quantum, const RopParams& p, BusPort& bus,
-                 const FrameLayout& fb)
-    : PipelineUnit(name, clock, quantum), p_(p), bus_(bus), master_(bus.master("color")), fb_(fb),
+                 const FrameLayout& fb, const Grain& grain)
+    : PipelineUnit(name, clock, quantum), p_(p), grain_(grain), bus_(bus), master_(bus.master("color")), fb_(fb),
       cache_(static_cast<int>(p.tile_w), static_cast<int>(p.tile_h), static_cast<int>(p.cache_tiles)) {
   SC_THREAD(run);
 }
 
 void RopUnit::flush() {
+  std::vector<MemAccess> writes;
   for (int64_t t : cache_.flush())
-    bus_.write(master_, cache_.tile_access(t, fb_.back_addr(), fb_.pitch, 4, fb_.width, fb_.height), local_time());
+    writes.push_back(cache_.tile_access(t, fb_.back_addr(), fb_.pitch, 4, fb_.width, fb_.height));
+  bus_.write(master_, writes, local_time());
 }
 
-void RopUnit::blocks(const Work& w) {
-  if (w.state.get() != bound_) {
-    bound_ = w.state.get();
-    core_.set_state(w.state->blend);
+void RopUnit::blocks(const std::vector<Work>& group) {
+  const auto& state = group.front().state;
+  if (state.get() != bound_) {
+    bound_ = state.get();
+    core_.set_state(state->blend);
   }
   const ColorSurface color = fb_.back_color();
-  const bool reads = core_.reads_destination();
-  const double cycles = w.state->blend.enabled ? p_.blend_cycles_per_block : p_.cycles_per_block;
-  for (const BlockWork& bw : w.blocks) {
-    const FragmentBlock& b = bw.block;
-    const TileCache::Access a = cache_.access(b.x, b.y, true);
-    if (!a.hit) {
-      if (a.evict_dirty)
-        bus_.write(master_, cache_.tile_access(a.evicted_tile, fb_.back_addr(), fb_.pitch, 4, fb_.width, fb_.height),
-                   local_time());
-      if (reads) {
-        const MemAccess tile = cache_.tile_access(cache_.tile_of(b.x, b.y), fb_.back_addr(), fb_.pitch, 4, fb_.width, fb_.height);
-        stall_until(bus_.read(master_, tile, local_time()));
-      }
+  const bool reads_dst = core_.reads_destination();
+  const double cycles = state->blend.enabled ? p_.blend_cycles_per_block : p_.cycles_per_block;
+  const auto tile = [&](int64_t t) { return cache_.tile_access(t, fb_.back_addr(), fb_.pitch, 4, fb_.width, fb_.height); };
+  std::vector<MemAccess> reads, writes;
+  std::vector<const FragmentBlock*> pending;
+  const size_t window = static_cast<size_t>(p_.prefetch_blocks);
+  const auto run_window = [&] {
+    for (const FragmentBlock* b : pending) {
+      const TileCache::Access a = cache_.access(b->x, b->y, true);
+      if (a.hit) continue;
+      if (a.evict_dirty) writes.push_back(tile(a.evicted_tile));
+      if (reads_dst) reads.push_back(tile(cache_.tile_of(b->x, b->y)));
     }
-    core_.write(b, color);
-    work(cycles);
-  }
+    if (!writes.empty()) bus_.write(master_, writes, local_time());
+    if (!reads.empty()) stall_until(bus_.read(master_, reads, local_time()));
+    reads.clear();
+    writes.clear();
+    work(cycles * static_cast<double>(pending.size()));
+    for (const FragmentBlock* b : pending) core_.write(*b, color);
+    pending.clear();
+  };
+  for (const Work& w : group)
+    for (const BlockWork& bw : w.blocks) {
+      pending.push_back(&bw.block);
+      if (pending.size() >= window) run_window();
+    }
+  if (!pending.empty()) run_window();
 }
 
 void RopUnit::clear(const Work& w) {
@@ -60,7 +73,11 @@ void RopUnit::run() {
   while (true) {
     Work w = take();
     switch (w.kind) {
-      case WorkKind::Blocks: blocks(w); break;
+      case WorkKind::Blocks: {
+        const std::vector<Work> group = gather_blocks(std::move(w), static_cast<size_t>(p_.prefetch_blocks));
+        blocks(group);
+        break;
+      }
       case WorkKind::Clear: clear(w); break;
       case WorkKind::Present:
         flush();

@@ -7,7 +7,10 @@
 // else the line is allocated with byte masks and no read. At the end of a
 // frame (present) every dirty tile is written back, then the frame is
 // handed to the frame buffer for display. Cost: rop.cycles_per_block, or
-// rop.blend_cycles_per_block with blending on.
+// rop.blend_cycles_per_block with blending on. The unit reads ahead
+// rop.prefetch_blocks blocks: their misses are one read request (when the
+// destination is needed) and their evictions one posted write, at both
+// fidelities.
 #pragma once
 
 #include <functional>
@@ -25,7 +28,7 @@ class RopUnit : public PipelineUnit {
  public:
   SC_HAS_PROCESS(RopUnit);
   RopUnit(sc_core::sc_module_name name, const Clock& clock, sc_time quantum, const RopParams& p, BusPort& bus,
-          const FrameLayout& fb);
+          const FrameLayout& fb, const Grain& grain);
 
   // A frame is complete in memory at `done`.
   std::function<void(uint64_t frame, sc_time done)> on_present;
@@ -39,11 +42,12 @@ class RopUnit : public PipelineUnit {
 
  private:
   void run();
-  void blocks(const Work& w);
+  void blocks(const std::vector<Work>& group);
   void clear(const Work& w);
   void flush();
 
   RopParams p_;
+  Grain grain_;
   BusPort& bus_;
   int master_;
   const FrameLayout& fb_;

@@ -32,19 +32,16 @@ void VertexUnit::fetch_batch(const DrawWork& d, uint32_t from, uint32_t to) {
   uint32_t misses = 0;
   for (uint32_t p = from; p < to; ++p) {
     const uint32_t index = c.indices ? c.indices[p] : c.first + p;
-    if (p_.cache_entries > 0 && cache_set_.count(index)) {
+    if (std::find(cache_tags_.begin(), cache_tags_.begin() + cache_fill_, index) != cache_tags_.begin() + cache_fill_) {
       ++ustats_.cache_hits;
       continue;
     }
     ++misses;
     ++ustats_.cache_misses;
-    if (p_.cache_entries > 0) {
-      cache_fifo_.push_back(index);
-      cache_set_.insert(index);
-      if (cache_fifo_.size() > static_cast<size_t>(p_.cache_entries)) {
-        cache_set_.erase(cache_fifo_.front());
-        cache_fifo_.pop_front();
-      }
+    if (!cache_tags_.empty()) {
+      cache_tags_[cache_next_] = index;
+      cache_next_ = (cache_next_ + 1) % cache_tags_.size();
+      cache_fill_ = std::min(cache_fill_ + 1, cache_tags_.size());
     }
   }
   if (c.indices) {
@@ -69,9 +66,9 @@ void VertexUnit::draw(const Work& w) {
   stage_.bind(*w.state);
   outcodes_.set_viewport(w.state->viewport, 1, guard_band_);
   stage_.shade(d.cmd);
-  cache_fifo_.clear();
-  cache_set_.clear();
-  const uint32_t batch = grain_.detailed ? 1 : static_cast<uint32_t>(p_.batch_vertices);
+  cache_tags_.assign(static_cast<size_t>(p_.cache_entries), 0);
+  cache_next_ = cache_fill_ = 0;
+  const uint32_t batch = static_cast<uint32_t>(p_.batch_vertices);
   const size_t per_item = grain_.primitives_per_item();
   uint32_t fetched_to = 0;
   Work out;

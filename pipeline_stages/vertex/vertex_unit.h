@@ -7,8 +7,9 @@
 // of `vertex.cache_entries` with FIFO replacement (as classic GPUs), and
 // every miss costs a fetch of the vertex's bytes and cycles_per_vertex +
 // lights * cycles_per_light. Fetches are issued per batch of
-// `vertex.batch_vertices` positions (one vertex at detailed fidelity), as
-// one read of the batch's missing vertices' bytes.
+// `vertex.batch_vertices` positions, as one read of the batch's missing
+// vertices' bytes (the same at both fidelities: it is the hardware's fetch
+// grain, not the model's).
 #pragma once
 
 #include <deque>
@@ -51,8 +52,9 @@ class VertexUnit : public PipelineUnit {
   float guard_band_;
   VertexStage stage_;
   ClipCore outcodes_;  // only for the quad-split decision
-  std::deque<uint32_t> cache_fifo_;
-  std::unordered_set<uint32_t> cache_set_;
+  // Post-transform cache tags, FIFO replacement: a ring of indices.
+  std::vector<uint32_t> cache_tags_;
+  size_t cache_next_ = 0, cache_fill_ = 0;
   VertexUnitStats ustats_;
 };
 
