@@ -9,3 +9,7 @@ gfx_unit_test(gfx_pipeline_core_test
 gfx_unit_test(gfx_pipeline_frontend_test
   SOURCES frontend_test.cpp watertight_pipeline_test.cpp hostile_test.cpp
   LIBS gfx_model)
+
+# Runs build/gfxsim gen and run as subprocesses, so it needs the binary built first.
+gfx_unit_test(gfx_pipeline_determinism_test SOURCES determinism_test.cpp)
+add_dependencies(gfx_pipeline_determinism_test gfxsim)
