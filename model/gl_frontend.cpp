@@ -55,7 +55,7 @@ float arg_to_float(const Arg& a, bool normalized) {
   if (!normalized) return a.as_float();
   switch (a.kind) {
     case ArgKind::Byte: return (2.0f * static_cast<float>(a.i) + 1.0f) * (1.0f / 255.0f);
-    case ArgKind::UByte: return static_cast<float>(a.u) * (1.0f / 255.0f);
+    case ArgKind::UByte: return static_cast<float>(a.u) / 255.0f;  // Mesa's table holds u / 255.0F
     case ArgKind::Short: return (2.0f * static_cast<float>(a.i) + 1.0f) * (1.0f / 65535.0f);
     case ArgKind::UShort: return static_cast<float>(a.u) * (1.0f / 65535.0f);
     case ArgKind::Int: return static_cast<float>((2.0 * static_cast<double>(a.i) + 1.0) * (1.0 / 4294967295.0));

@@ -36,6 +36,8 @@ PrimKind kind_of_mode(GLenum mode);
 // and polygons into triangles).
 uint64_t primitive_count(GLenum mode, uint64_t count);
 
+// How llvmpipe decomposes quads and quad strips: AC on its fast path
+// (smooth, non-indexed, nothing clipped), BD on the draw pipeline path.
 enum class QuadSplit : uint8_t { AC, BD };
 
 // Calls emit(const AssembledPrim&) for each primitive of the sequence.
@@ -89,11 +91,18 @@ void assemble(GLenum mode, uint32_t count, QuadSplit split, Emit&& emit) {
       }
       break;
     case GL_QUAD_STRIP:
-      // Quad q is (a, b, d, c) in GL's order, provoking d.
+      // Quad q is (a, b, d, c) in GL's order, provoking d. Mesa's draw
+      // pipeline (used when the draw has clipped vertices) emits the two
+      // triangles in the other order.
       for (uint32_t a = 0; a + 3 < count; a += 2) {
         const uint32_t b = a + 1, c = a + 2, d = a + 3;
-        tri(a, b, d, d, 0b011, a / 2);
-        tri(c, a, d, d, 0b101, a / 2);
+        if (split == QuadSplit::BD) {
+          tri(c, a, d, d, 0b101, a / 2);
+          tri(a, b, d, d, 0b011, a / 2);
+        } else {
+          tri(a, b, d, d, 0b011, a / 2);
+          tri(c, a, d, d, 0b101, a / 2);
+        }
       }
       break;
     case GL_POLYGON:

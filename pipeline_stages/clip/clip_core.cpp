@@ -145,6 +145,16 @@ void ClipCore::clip_triangle(const ClipVertex& a, const ClipVertex& b, const Cli
     }
   }
   if (src != &out) out = *src;
+  // A plane distance so far below the other that t underflowed (FTZ) can
+  // leave a vertex behind the eye; its window position would be mirrored.
+  // Mesa draws that garbage; a primitive with such a vertex is dropped here.
+  for (int i = 0; i < out.count; ++i) {
+    if (!(out.v[i].clip.w > 0.0f)) {
+      out.count = 0;
+      ++stats_.dropped_degenerate;
+      return;
+    }
+  }
 }
 
 bool ClipCore::clip_line(const ClipVertex& a, const ClipVertex& b, ClipVertex& oa, ClipVertex& ob) {
@@ -181,6 +191,10 @@ bool ClipCore::clip_line(const ClipVertex& a, const ClipVertex& b, ClipVertex& o
   }
   if (ca) oa = lerp(a, b, t0);
   if (cb) ob = lerp(b, a, t1);
+  if (!(oa.clip.w > 0.0f) || !(ob.clip.w > 0.0f)) {  // see clip_triangle
+    ++stats_.dropped_degenerate;
+    return false;
+  }
   return true;
 }
 

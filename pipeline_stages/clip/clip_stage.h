@@ -65,8 +65,10 @@ void ClipStage::process(const Primitive& p, Emit&& emit) {
 template <class Emit>
 void ClipStage::triangle(const Primitive& p, Emit& emit) {
   ClipPolygon poly;
+  const uint64_t cut_before = core_.stats().clipped;
   core_.clip_triangle(p.v[0], p.v[1], p.v[2], poly);
   if (poly.count < 3) return;
+  const bool clipped = core_.stats().clipped != cut_before;
   WindowVertex w[ClipPolygon::kMax];
   for (int i = 0; i < poly.count; ++i) w[i] = core_.to_window(poly.v[i]);
   const RasterState& rs = state_->raster;
@@ -87,6 +89,13 @@ void ClipStage::triangle(const Primitive& p, Emit& emit) {
   out_.kind = PrimKind::Triangle;
   out_.provoking.front_color = p.flat_front;
   out_.provoking.back_color = p.flat_back;
+  if (!clipped) {  // an untouched triangle keeps its vertex order
+    out_.v[0] = w[0];
+    out_.v[1] = w[1];
+    out_.v[2] = w[2];
+    emit(static_cast<const WindowPrimitive&>(out_));
+    return;
+  }
   // Mesa's fan of a clipped polygon: (v[i-1], v[i], v[0]).
   for (int i = 2; i < poly.count; ++i) {
     out_.v[0] = w[i - 1];

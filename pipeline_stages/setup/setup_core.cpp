@@ -142,12 +142,10 @@ bool SetupCore::setup_line(const WindowVertex& v1, const WindowVertex& v2, float
   ++stats_.lines_in;
   float x1 = v1.x, y1 = v1.y, x2 = v2.x, y2 = v2.y;
   if (!finite_in_range(x1) || !finite_in_range(y1) || !finite_in_range(x2) || !finite_in_range(y2)) {
-    ++stats_.out_of_range;
     return false;
   }
   const float dx = x1 - x2, dy = y1 - y2;
   if (dx * dx + dy * dy == 0.0f) {
-    ++stats_.zero_area;
     return false;
   }
   const int64_t w = iround(std::max(1.0f, width));
@@ -229,7 +227,6 @@ bool SetupCore::setup_line(const WindowVertex& v1, const WindowVertex& v2, float
   b.y0 = static_cast<int>(std::max<int64_t>((min_y + 256) >> 8, rect.y0));
   b.y1 = static_cast<int>(std::min<int64_t>((max_y + 256) >> 8, rect.y1));
   if (b.empty()) {
-    ++stats_.empty_bounds;
     return false;
   }
   out.num_edges = 4;
@@ -258,7 +255,6 @@ bool SetupCore::setup_line(const WindowVertex& v1, const WindowVertex& v2, float
 bool SetupCore::setup_point(const WindowVertex& v, float size, const PixelRect& rect, SetupTriangle& out) {
   ++stats_.points_in;
   if (!finite_in_range(v.x) || !finite_in_range(v.y)) {
-    ++stats_.out_of_range;
     return false;
   }
   const float sz = std::clamp(size, 1.0f, 255.0f);
@@ -281,7 +277,6 @@ bool SetupCore::setup_point(const WindowVertex& v, float size, const PixelRect& 
   b.x1 = static_cast<int>(std::min<int64_t>(px0 + n, rect.x1));
   b.y1 = static_cast<int>(std::min<int64_t>(py0 + n, rect.y1));
   if (b.empty()) {
-    ++stats_.empty_bounds;
     return false;
   }
   out.num_edges = 0;

@@ -84,6 +84,7 @@ struct SetupStats {
   uint64_t out_of_range = 0;  // non-finite or beyond the guard band window position
   uint64_t empty_bounds = 0;  // bounding box outside the draw rectangle
   uint64_t triangles_out = 0;
+  // Lines and points dropped at setup are in - out (the counters above are triangles').
   uint64_t lines_in = 0, lines_out = 0;
   uint64_t points_in = 0, points_out = 0;
 };

@@ -39,7 +39,7 @@ int AttribArray::effective_stride() const { return stride != 0 ? stride : elemen
 float normalized_to_float(GLenum type, const uint8_t* p) {
   switch (type) {
     case GL_BYTE: return (2.0f * load<int8_t>(p) + 1.0f) * (1.0f / 255.0f);
-    case GL_UNSIGNED_BYTE: return load<uint8_t>(p) * (1.0f / 255.0f);
+    case GL_UNSIGNED_BYTE: return load<uint8_t>(p) / 255.0f;  // Mesa's table holds u / 255.0F
     case GL_SHORT: return (2.0f * load<int16_t>(p) + 1.0f) * (1.0f / 65535.0f);
     case GL_UNSIGNED_SHORT: return load<uint16_t>(p) * (1.0f / 65535.0f);
     case GL_INT: return static_cast<float>((2.0 * load<int32_t>(p) + 1.0) * (1.0 / 4294967295.0));

@@ -60,10 +60,11 @@ class VertexStage {
 template <class Emit>
 void VertexStage::assemble_primitives(const DrawCommand& d, const ClipCore& clip, Emit&& emit) {
   QuadSplit split = QuadSplit::BD;
-  if (d.mode == GL_QUADS && state_->raster.shade_model == GL_SMOOTH && !d.indices) {
+  if (d.mode == GL_QUADS || d.mode == GL_QUAD_STRIP) {
     bool clipped = false;
     for (const ClipVertex& v : shaded_) clipped = clipped || clip.needs_clipping(v);
-    if (!clipped) split = QuadSplit::AC;
+    const bool fast_quads = d.mode == GL_QUADS && state_->raster.shade_model == GL_SMOOTH && !d.indices;
+    if (!clipped && (fast_quads || d.mode == GL_QUAD_STRIP)) split = QuadSplit::AC;
   }
   Primitive p;
   assemble(d.mode, d.count, split, [&](const AssembledPrim& a) {
