@@ -486,6 +486,35 @@ TEST_F(FrontEnd, ColorMaterialTracking) {
   EXPECT_EQ(gl_errors(diag, "GL_INVALID_ENUM: glColorMaterial"), 1u);
 }
 
+// GL 1.5 2.14.1: light positions and spot directions are transformed by the
+// modelview matrix current at the glLight call and stored in eye space.
+// Translate (1, 2, 3) then rotate 90 deg about z: (x, y, z) -> (1 - y, 2 + x, 3 + z);
+// a direction (w = 0) only rotates: (1, 0, 0) -> (0, 1, 0).
+TEST_F(FrontEnd, LightPositionsAreStoredInEyeSpace) {
+  feed(CallId::glTranslatef, {1, 2, 3});
+  feed(CallId::glRotatef, {90, 0, 0, 1});
+  feed(CallId::glLightfv, {GL_LIGHT1, GL_POSITION, 1, 0, 0, 1});
+  feed(CallId::glLightfv, {GL_LIGHT2, GL_POSITION, 1, 0, 0, 0});
+  feed(CallId::glLightfv, {GL_LIGHT1, GL_SPOT_DIRECTION, 1, 0, 0});
+  feed(CallId::glLoadIdentity);  // later changes do not move them
+  point();
+  const auto& l = last_state().lighting.lights;
+  EXPECT_NEAR(l[1].position.x, 1.0f, 1e-6f);
+  EXPECT_NEAR(l[1].position.y, 3.0f, 1e-6f);
+  EXPECT_NEAR(l[1].position.z, 3.0f, 1e-6f);
+  EXPECT_EQ(l[1].position.w, 1.0f);
+  EXPECT_NEAR(l[2].position.x, 0.0f, 1e-6f);
+  EXPECT_NEAR(l[2].position.y, 1.0f, 1e-6f);
+  EXPECT_EQ(l[2].position.w, 0.0f);
+  EXPECT_NEAR(l[1].spot_direction.x, 0.0f, 1e-6f);
+  EXPECT_NEAR(l[1].spot_direction.y, 1.0f, 1e-6f);
+  EXPECT_NEAR(l[1].spot_direction.z, 0.0f, 1e-6f);
+  // Light 0's defaults (white diffuse and specular) and the others' (black).
+  EXPECT_EQ(l[0].diffuse.x, 1.0f);
+  EXPECT_EQ(l[0].specular.y, 1.0f);
+  EXPECT_EQ(l[3].diffuse.x, 0.0f);
+}
+
 TEST_F(FrontEnd, InvalidValuesAreIgnoredErrors) {
   feed(CallId::glDrawArrays, {GL_TRIANGLES, 0, -1});
   feed(CallId::glViewport, {0, 0, -1, 5});
