@@ -25,6 +25,21 @@ ClipVertex lerp(const ClipVertex& out, const ClipVertex& in, float t) {
   return v;
 }
 
+// The same in double, for the rare triangle whose float intersection
+// underflows (see clip_triangle).
+float lerp_d(float out, float in, double t) {
+  return static_cast<float>(static_cast<double>(out) + t * (static_cast<double>(in) - out));
+}
+Vec4 lerp_d(const Vec4& o, const Vec4& i, double t) {
+  return {lerp_d(o.x, i.x, t), lerp_d(o.y, i.y, t), lerp_d(o.z, i.z, t), lerp_d(o.w, i.w, t)};
+}
+ClipVertex lerp_d(const ClipVertex& out, const ClipVertex& in, double t) {
+  ClipVertex v{lerp_d(out.clip, in.clip, t), lerp_d(out.front_color, in.front_color, t),
+               lerp_d(out.back_color, in.back_color, t), lerp_d(out.texcoord, in.texcoord, t)};
+  v.generated = true;
+  return v;
+}
+
 // Round to nearest, ties to even (cvtps2dq), saturating instead of UB.
 int64_t snap_fixed(float window_coord) {
   const float v = std::nearbyint((window_coord - 0.5f) * 256.0f);
@@ -100,6 +115,29 @@ void ClipCore::clip_triangle(const ClipVertex& a, const ClipVertex& b, const Cli
     return;
   }
   ++stats_.clipped;
+  if (!clip_planes(any, out, false)) return;
+  // A plane distance so far below the other that t underflowed (FTZ) leaves
+  // a vertex behind the eye, whose window position would be mirrored (Mesa
+  // draws that garbage). Such a triangle is clipped again in double, and
+  // dropped if that does not help either.
+  const auto behind_eye = [&] {
+    for (int i = 0; i < out.count; ++i)
+      if (!(out.v[i].clip.w > 0.0f)) return true;
+    return false;
+  };
+  if (!behind_eye()) return;
+  out.v[0] = a;
+  out.v[1] = b;
+  out.v[2] = c;
+  out.count = 3;
+  if (!clip_planes(any, out, true)) return;
+  if (behind_eye()) {
+    out.count = 0;
+    ++stats_.dropped_degenerate;
+  }
+}
+
+bool ClipCore::clip_planes(uint32_t any, ClipPolygon& out, bool precise) {
   ClipPolygon tmp;
   ClipPolygon* src = &out;
   ClipPolygon* dst = &tmp;
@@ -114,7 +152,7 @@ void ClipCore::clip_triangle(const ClipVertex& a, const ClipVertex& b, const Cli
       if (!std::isfinite(dp) || !std::isfinite(dp_prev)) {
         out.count = 0;
         ++stats_.dropped_nonfinite;
-        return;
+        return false;
       }
       bool crossing;
       if (dp_prev >= 0.0f) {
@@ -124,14 +162,16 @@ void ClipCore::clip_triangle(const ClipVertex& a, const ClipVertex& b, const Cli
         crossing = !(dp < 0.0f);
       }
       if (crossing) {
-        const float denom = dp - dp_prev;
         // Interpolate from the vertex nearer the plane, as Mesa does.
-        if (dp < 0.0f) {  // going out
-          dst->v[dst->count++] = -dp < dp_prev ? lerp(*cur, *prev, dp / denom)
-                                               : lerp(*prev, *cur, -dp_prev / denom);
-        } else {  // coming in
-          dst->v[dst->count++] = -dp_prev < dp ? lerp(*prev, *cur, -dp_prev / denom)
-                                               : lerp(*cur, *prev, dp / denom);
+        const bool cur_near = dp < 0.0f ? -dp < dp_prev : !(-dp_prev < dp);
+        const ClipVertex& o = cur_near ? *cur : *prev;
+        const ClipVertex& in = cur_near ? *prev : *cur;
+        if (precise) {
+          const double denom = static_cast<double>(dp) - dp_prev;
+          dst->v[dst->count++] = lerp_d(o, in, cur_near ? dp / denom : -dp_prev / denom);
+        } else {
+          const float denom = dp - dp_prev;
+          dst->v[dst->count++] = lerp(o, in, cur_near ? dp / denom : -dp_prev / denom);
         }
       }
       prev = cur;
@@ -141,20 +181,11 @@ void ClipCore::clip_triangle(const ClipVertex& a, const ClipVertex& b, const Cli
     if (src->count < 3) {
       out.count = 0;
       ++stats_.dropped_degenerate;
-      return;
+      return false;
     }
   }
   if (src != &out) out = *src;
-  // A plane distance so far below the other that t underflowed (FTZ) can
-  // leave a vertex behind the eye; its window position would be mirrored.
-  // Mesa draws that garbage; a primitive with such a vertex is dropped here.
-  for (int i = 0; i < out.count; ++i) {
-    if (!(out.v[i].clip.w > 0.0f)) {
-      out.count = 0;
-      ++stats_.dropped_degenerate;
-      return;
-    }
-  }
+  return true;
 }
 
 bool ClipCore::clip_line(const ClipVertex& a, const ClipVertex& b, ClipVertex& oa, ClipVertex& ob) {

@@ -9,7 +9,9 @@
 // plane by plane in Mesa's order, interpolating every attribute linearly in
 // clip space from the vertex nearer the plane, and fanned out as
 // (v[i-1], v[i], v[0]). A triangle with a NaN or infinite plane distance
-// is dropped. Window coordinates are computed in gallium's y-down space
+// is dropped. Where Mesa would go wrong (an intersection parameter that
+// underflows and leaves a vertex behind the eye), the triangle is clipped
+// again in double precision instead. Window coordinates are computed in gallium's y-down space
 // (fused multiply-add for original vertices, as llvmpipe's JIT on an FMA
 // CPU, separate roundings for clipper-made ones) and snapped with
 // round-to-nearest-even; so every snapped position is the one llvmpipe
@@ -76,6 +78,8 @@ class ClipCore {
 
  private:
   uint32_t outcode(const Vec4& p) const;
+  // Sutherland-Hodgman over the planes in `any`; false when dropped.
+  bool clip_planes(uint32_t any, ClipPolygon& poly, bool precise);
   float plane_distance(int plane, const Vec4& p) const;
 
   float scale_[3], translate_[3];
