@@ -35,7 +35,7 @@ function(gfx_systemc_test name)
 endfunction()
 
 # One folder per area; each adds its own tests.
-set(GFX_TEST_AREAS trace gen reference pipeline model cli golden apitrace)
+set(GFX_TEST_AREAS trace gen reference pipeline model cli golden apitrace recorded)
 if(GFXSIM_BUILD_BENCH)
   list(APPEND GFX_TEST_AREAS bench)
 endif()

@@ -1,0 +1,1 @@
+gfx_unit_test(gfx_recorded_golden_test SOURCES recorded_golden_test.cpp LIBS gfx_model LABELS golden)
