@@ -80,14 +80,16 @@ TEST_F(GoldenFlat, DISABLED_LinesAndPointsExactWithByteColours) {
 
 // Smooth-shaded unlit polygons of every mode, one draw per glBegin/glEnd:
 // MESA_RULES.md says bit exact. DISABLED because of three mismatches found
-// by these scenes (measured, reported to the lead):
-// - unclipped triangles reach setup as (v1, v2, v0): the clipper's fan
-//   (p[i-1], p[i], p[0]) is applied to every triangle, where llvmpipe
-//   keeps (v0, v1, v2) when no vertex is clipped; the float plane setup is
-//   not symmetric, so near-tie pixels differ by 1 (~0.005% of pixels);
-// - clipped GL_QUAD_STRIP quads: llvmpipe's pipeline path emits (c, a, d)
-//   before (a, b, d), gfxsim the other way round, so pixels on the clipped
-//   shared diagonal come from the other triangle (up to 55/255 off);
+// by these scenes (each confirmed by patching a scratch copy of gfxsim: with
+// all three fixed, both groups give 0 differing pixels):
+// - unclipped triangles reach setup as (v1, v2, v0): ClipStage::triangle
+//   fans every triangle as (p[i-1], p[i], p[0]), where llvmpipe keeps
+//   (v0, v1, v2) for a triangle with no clip bit; the float plane setup is
+//   not symmetric, so near-tie pixels differ by 1 (~0.01% of the pixels);
+// - GL_QUAD_STRIP in a draw with a clipped vertex: llvmpipe's pipeline path
+//   emits (c, a, d) before (a, b, d), gfxsim the other way round, so pixels
+//   on a clipped shared diagonal come from the other triangle (up to 207/255
+//   off, 11.6% of the pixels of a smooth quad-strip scene);
 // - glColor3ub colours as in the lines test above.
 TEST_F(GoldenFlat, DISABLED_EveryPolygonModeSmoothWithByteColours) { expect_exact("polygons_smooth"); }
 TEST_F(GoldenFlat, DISABLED_EveryPolygonModeSmoothWithFloatColours) { expect_exact("polygons_smooth_float"); }
