@@ -1,10 +1,18 @@
 # The display architecture, configuration, reports and the gfxsim command line.
 # Sources are globbed so that each unit adds its files without editing this list.
 file(GLOB GFX_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM GFX_MODEL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+list(REMOVE_ITEM GFX_MODEL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/image.cpp)
+
+# Images and PNG files on their own, without SystemC (whose library defines
+# main and needs sc_main), for tools such as the reference renderer.
+add_library(gfx_image STATIC image.cpp)
+target_include_directories(gfx_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gfx_image PUBLIC PNG::PNG)
+target_compile_options(gfx_image PRIVATE ${GFXSIM_WARNINGS})
+
 add_library(gfx_model STATIC ${GFX_MODEL_SOURCES})
 target_include_directories(gfx_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gfx_model PUBLIC gfx_trace gfx_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(gfx_model PUBLIC gfx_image gfx_trace gfx_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json
                       PkgConfig::TomlPP PkgConfig::SystemC PNG::PNG fmt::fmt Threads::Threads)
 if(TARGET gfx_gen)
   target_link_libraries(gfx_model PUBLIC gfx_gen)

@@ -8,7 +8,7 @@ add_library(gfx_reference STATIC client_memory.cpp gl_dispatch.cpp list_graph.cp
 target_include_directories(gfx_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Only libOSMesa: it carries its own GL entry points, and mixing in libGL
 # (glvnd) would route calls to another dispatch.
-target_link_libraries(gfx_reference PUBLIC gfx_model gfx_trace fmt::fmt PRIVATE PkgConfig::OSMesa)
+target_link_libraries(gfx_reference PUBLIC gfx_image gfx_trace fmt::fmt PRIVATE PkgConfig::OSMesa)
 target_compile_options(gfx_reference PRIVATE ${GFXSIM_WARNINGS})
 
 add_executable(gfx_osmesa_replay osmesa_replay.cpp)
@@ -16,7 +16,7 @@ target_link_libraries(gfx_osmesa_replay PRIVATE gfx_reference CLI11::CLI11)
 target_compile_options(gfx_osmesa_replay PRIVATE ${GFXSIM_WARNINGS})
 set_target_properties(gfx_osmesa_replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-gfx_unit_test(gfx_image_test SOURCES image_test.cpp LIBS gfx_model)
+gfx_unit_test(gfx_image_test SOURCES image_test.cpp LIBS gfx_image)
 gfx_unit_test(gfx_client_memory_test SOURCES client_memory_test.cpp LIBS gfx_reference)
 gfx_unit_test(gfx_reference_renderer_test SOURCES reference_renderer_test.cpp LIBS gfx_reference)
 gfx_unit_test(gfx_osmesa_replay_test SOURCES osmesa_replay_test.cpp LIBS gfx_reference)
