@@ -68,10 +68,12 @@ std::vector<Prim> expected(GLenum mode, uint32_t n, QuadSplit split) {
     case GL_POLYGON:  // (i-1, i, 0), flat colour from vertex 0
       for (uint32_t i = 2; i < n; ++i) e.push_back(T(i - 1, i, 0, 0));
       break;
-    case GL_QUAD_STRIP:  // a = i-3, b = i-2, c = i-1, d = i (i = 3, 5, ..): (a,b,d), (c,a,d)
+    case GL_QUAD_STRIP:  // a = i-3, b = i-2, c = i-1, d = i (i = 3, 5, ..): (a,b,d), (c,a,d);
+      // on the draw-pipeline path (BD) the two in the other order (commit 06b1919)
       for (uint32_t i = 3; i < n; i += 2) {
-        e.push_back(T(i - 3, i - 2, i, i));
-        e.push_back(T(i - 1, i - 3, i, i));
+        const Prim abd = T(i - 3, i - 2, i, i), cad = T(i - 1, i - 3, i, i);
+        e.push_back(split == QuadSplit::AC ? abd : cad);
+        e.push_back(split == QuadSplit::AC ? cad : abd);
       }
       break;
     case GL_QUADS:  // AC: (a,b,c), (a,c,d); BD: (a,b,d), (b,c,d); provoking d
@@ -114,6 +116,8 @@ TEST(Assembly, SixVerticesLiterally) {
             (std::vector<Prim>{T(1, 2, 0, 0), T(2, 3, 0, 0), T(3, 4, 0, 0), T(4, 5, 0, 0)}));
   EXPECT_EQ(assembled(GL_QUAD_STRIP, 6),
             (std::vector<Prim>{T(0, 1, 3, 3), T(2, 0, 3, 3), T(2, 3, 5, 5), T(4, 2, 5, 5)}));
+  EXPECT_EQ(assembled(GL_QUAD_STRIP, 6, QuadSplit::BD),
+            (std::vector<Prim>{T(2, 0, 3, 3), T(0, 1, 3, 3), T(4, 2, 5, 5), T(2, 3, 5, 5)}));
   EXPECT_EQ(assembled(GL_QUADS, 6, QuadSplit::AC), (std::vector<Prim>{T(0, 1, 2, 3), T(0, 2, 3, 3)}));
   EXPECT_EQ(assembled(GL_QUADS, 6, QuadSplit::BD), (std::vector<Prim>{T(0, 1, 3, 3), T(1, 2, 3, 3)}));
   EXPECT_EQ(assembled(GL_LINE_LOOP, 3), (std::vector<Prim>{L(0, 1), L(1, 2), L(2, 0)}));

@@ -5,8 +5,11 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
+#include <sstream>
 
 #include "clip/clip_core.h"
+#include "common/fp_env.h"
 
 namespace gfx {
 namespace {
@@ -379,6 +382,82 @@ TEST_F(ClipTest, Points) {
   EXPECT_FALSE(clip_.point_visible(cv(kNaN, 0, 0, 1)));
   EXPECT_FALSE(clip_.point_visible(cv(0, 0, 0, kInf)));
   EXPECT_EQ(clip_.stats().dropped_nonfinite, 2u);
+}
+
+// Fuzz under FTZ/DAZ (as draws run): 300000 triangles whose coordinates are
+// drawn from moderate values, 0, +-1e-3, +-1e6, +-1e12, +-1e20, NaN and Inf.
+// The polygon always has 0 or 3..9 vertices. When at most one vertex is
+// far (a coordinate beyond 1e4), every output vertex lies in the clip
+// volume with w > 0 (up to float rounding), so nothing outside it reaches
+// the viewport transform. With two far vertices the float intersection of
+// the edge between them is off by ~6e-8 of their size (as in Mesa's
+// clipper), which can put a vertex well outside the volume: not checked.
+// (Magnitude ratios beyond ~1e38, where the clipper's t underflows, are
+// DISABLED_UnderflowingTKeepsTheOutsideVertex.)
+TEST_F(ClipTest, FuzzOutputStaysInTheVolume) {
+  const DenormalsAreZero daz;
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> uni(0, 1);
+  const float values[] = {0.0f, -0.0f, 1e-3f, -1e-3f, 1e6f, -1e6f, 1e12f, -1e12f, 1e20f, -1e20f, kNaN, kInf, -kInf};
+  int outside = 0, judged = 0;
+  for (int i = 0; i < 300000; ++i) {
+    ClipVertex v[3];
+    for (ClipVertex& q : v) {
+      float c[4];
+      for (float& x : c)
+        x = uni(rng) < 0.3 ? values[static_cast<size_t>(uni(rng) * std::size(values))] : static_cast<float>(uni(rng) * 6 - 3);
+      q = cv(c[0], c[1], c[2], c[3]);
+    }
+    clip_.clip_triangle(v[0], v[1], v[2], out_);
+    ASSERT_TRUE(out_.count == 0 || (out_.count >= 3 && out_.count <= ClipPolygon::kMax)) << out_.count;
+    int far = 0;
+    for (const ClipVertex& q : v)
+      far += std::max({std::fabs(q.clip.x), std::fabs(q.clip.y), std::fabs(q.clip.z), std::fabs(q.clip.w)}) > 1e4f;
+    if (far > 1) continue;
+    ++judged;
+    for (int k = 0; k < out_.count; ++k) {
+      const Vec4& p = out_.v[k].clip;
+      // Rounding: the new vertex sums products of the inputs (of order 1 for
+      // the near vertices), so allow 1e-6 absolute and 1e-5 relative.
+      const float slack = 1e-6f + 1e-5f * std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z), std::fabs(p.w)});
+      const bool in = p.w > 0 && std::fabs(p.x) <= p.w + slack && std::fabs(p.y) <= p.w + slack &&
+                      std::fabs(p.z) <= p.w + slack;
+      if (!in && outside++ < 5) {
+        std::ostringstream in_text;
+        in_text.precision(9);
+        for (const ClipVertex& q : v) in_text << " (" << q.clip.x << ", " << q.clip.y << ", " << q.clip.z << ", " << q.clip.w << ")";
+        ADD_FAILURE() << "triangle" << in_text.str() << ": vertex " << k << " of " << out_.count << " at (" << p.x
+                      << ", " << p.y << ", " << p.z << ", " << p.w << ")";
+      }
+    }
+  }
+  EXPECT_EQ(outside, 0);
+  EXPECT_GT(judged, 100000);
+  const ClipStats& s = clip_.stats();
+  EXPECT_EQ(s.trivially_accepted + s.trivially_rejected + s.clipped, 300000u);
+  EXPECT_GT(s.dropped_nonfinite, 10000u);
+  EXPECT_GT(s.clipped, 100000u);
+}
+
+// Under FTZ (as every draw runs, like Mesa's draw module), a = (0, -1.5, 0,
+// 3e38) next to b = (-0.25, -0.5, 0, -0.125), behind the eye: for the x-
+// plane t = dp_b / (dp_b - dp_a) = -0.375 / -3e38 = 1.25e-39 is a denormal,
+// flushed to 0, so the new vertex is b itself: expected every output
+// vertex inside the clip volume (w > 0), got b with w = -0.125 (and the
+// whole pipeline then lights pixels outside the triangle, see
+// Hostile.DISABLED_HugeWClipUnderflowLightsOutsideTheVolume).
+// DISABLED: bug, clip_core.cpp clip_triangle: lerp(*cur, *prev, dp / denom)
+// and lerp(*prev, *cur, -dp_prev / denom) when the quotient underflows.
+TEST_F(ClipTest, DISABLED_UnderflowingTKeepsTheOutsideVertex) {
+  const DenormalsAreZero daz;
+  clip_.set_viewport(vp(0, 0, 48, 40), 40);
+  clip_.clip_triangle(cv(0, -1.5f, 0, 3e38f), cv(-0.25f, -0.5f, 0, -0.125f), cv(-2.75f, -0.375f, 1.25f, 0.875f), out_);
+  for (int k = 0; k < out_.count; ++k) {
+    const Vec4& p = out_.v[k].clip;
+    EXPECT_GT(p.w, 0.0f) << k;
+    EXPECT_LE(std::fabs(p.x), p.w * 1.00001f) << k;
+    EXPECT_LE(std::fabs(p.y), p.w * 1.00001f) << k;
+  }
 }
 
 }  // namespace
