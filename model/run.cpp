@@ -15,6 +15,9 @@ FunctionalPipeline::Options pipeline_options(Config& c) {
   FunctionalPipeline::Options o;
   o.fill = c.raster.fill_convention == "top_left" ? FillConvention::TopLeft : FillConvention::BottomLeft;
   o.guard_band = static_cast<float>(c.clip.guard_band);
+  o.algorithm = raster_algorithm_from_name(c.raster.algorithm);
+  o.aa.mode = c.raster.aa;
+  o.aa.samples = static_cast<int>(c.raster.samples);
   return o;
 }
 

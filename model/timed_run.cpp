@@ -80,7 +80,7 @@ struct Top {
         clip("clip", gpu, quantum, c.clip, grain),
         setup("setup", gpu, quantum, c.setup,
               c.raster.fill_convention == "top_left" ? FillConvention::TopLeft : FillConvention::BottomLeft),
-        raster("raster", gpu, quantum, c.raster, grain),
+        raster("raster", gpu, quantum, c.raster, grain, raster_algorithm_from_name(c.raster.algorithm)),
         depth("depth", gpu, quantum, c.depth, c.rop.clear_bytes_per_cycle, fb_port(), fb.layout(), grain),
         fragment("fragment", gpu, quantum, c.fragment),
         aa("aa", gpu, quantum),
@@ -116,7 +116,7 @@ struct Top {
     s.assembly = vertex.stage().assembly_stats();
     s.clip = clip.stage().core().stats();
     s.setup = setup.stage().core().stats();
-    s.raster = raster.core().stats();
+    s.raster = raster.engine().stats();
     s.fragment = fragment.core().stats();
     s.depth = depth.core().stats();
     s.rop = rop.core().stats();

@@ -22,6 +22,8 @@ void process_block(const SetupTriangle& t, int x, int y, CoverageMask mask, Dept
 
 FunctionalPipeline::FunctionalPipeline(const Options& options) : options_(options) {
   setup_.core().set_fill_convention(options.fill);
+  raster_.set_algorithm(options.algorithm);
+  aa_.configure(options.aa);
 }
 
 void FunctionalPipeline::resize(int width, int height) {
@@ -30,6 +32,7 @@ void FunctionalPipeline::resize(int width, int height) {
   color_ = {width, height, static_cast<size_t>(width) * 4, color_bytes_.data()};
   depth_ = {width, height, static_cast<size_t>(width), depth_words_.data()};
   state_.reset();  // the draw rectangles depend on the surface size
+  aa_.resize(width, height);
 }
 
 void FunctionalPipeline::bind_state(const std::shared_ptr<const RenderState>& s) {
@@ -44,6 +47,7 @@ void FunctionalPipeline::bind_state(const std::shared_ptr<const RenderState>& s)
 
 void FunctionalPipeline::clear(const ClearCommand& c) {
   if (options_.geometry_only) return;
+  if (aa_.active()) aa_.clear(c);
   clear_surfaces(c, color_, depth_, cstats_);
 }
 
@@ -58,6 +62,7 @@ void FunctionalPipeline::draw(const DrawCommand& d) {
       if (!setup_.setup(w, t)) return;
       if (on_triangle_ && w.kind == PrimKind::Triangle) on_triangle_(t);
       if (options_.geometry_only) return;
+      if (aa_.active()) return aa_.draw(t, *state_);
       raster_.rasterize(t, [&](int x, int y, CoverageMask m) {
         process_block(t, x, y, m, depth_test_, fragment_, rop_, color_, depth_);
       });
@@ -66,6 +71,7 @@ void FunctionalPipeline::draw(const DrawCommand& d) {
 }
 
 void FunctionalPipeline::present() {
+  if (aa_.active()) aa_.resolve(color_);
   if (on_frame_) on_frame_(color_, frames_);
   ++frames_;
 }

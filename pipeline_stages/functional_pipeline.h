@@ -23,7 +23,8 @@
 #include "common/surface.h"
 #include "depth/depth_core.h"
 #include "fragment/fragment_core.h"
-#include "raster/raster_core.h"
+#include "aa/aa_stage.h"
+#include "raster/raster_engine.h"
 #include "rop/clear_core.h"
 #include "rop/rop_core.h"
 #include "setup/setup_stage.h"
@@ -45,6 +46,8 @@ struct PipelineStats {
 
 struct PipelineOptions {
   FillConvention fill = FillConvention::BottomLeft;
+  RasterAlgorithm algorithm = RasterAlgorithm::Tiled;
+  AaOptions aa;
   float guard_band = 1.0f;     // 1: clip x/y exactly at the viewport, as Mesa
   bool geometry_only = false;  // stop after setup: no rasterization (trace statistics)
 };
@@ -84,7 +87,8 @@ class FunctionalPipeline : public PipelineSink {
   VertexStage vertex_;
   ClipStage clip_;
   SetupStage setup_;
-  RasterCore raster_;
+  RasterEngine raster_;
+  AaStage aa_;
   FragmentCore fragment_;
   DepthCore depth_test_;
   RopCore rop_;

@@ -41,10 +41,16 @@ struct ClipParams {
 struct RasterParams {
   static constexpr const char* kUnit = "raster";
   std::string fill_convention = "bottom_left";
+  std::string algorithm = "tiled";
+  std::string aa = "none";
+  int64_t samples = 1;
   double cycles_per_tile = 1, cycles_per_block16 = 1, cycles_per_block = 1;
   void visit(ParamVisitor& v) {
     v.field("fill_convention", fill_convention, {"bottom_left", "top_left"},
             "horizontal edge that owns samples exactly on it, in GL's y-up terms (bottom_left: llvmpipe)");
+    v.field("algorithm", algorithm, {"tiled"}, "triangle traversal: tiled (64/16/4 descent with trivial accept and reject)");
+    v.field("aa", aa, {"none"}, "antialiasing mode");
+    v.field("samples", samples, 1, 1024, "samples", "samples per pixel of the antialiasing mode");
     v.field("cycles_per_tile", cycles_per_tile, 0, 1e6, "cycles", "testing a 64x64 tile against the edges");
     v.field("cycles_per_block16", cycles_per_block16, 0, 1e6, "cycles", "testing a 16x16 block");
     v.field("cycles_per_block", cycles_per_block, 0, 1e6, "cycles", "emitting a 4x4 block with its coverage");

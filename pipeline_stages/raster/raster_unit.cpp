@@ -3,8 +3,9 @@
 namespace gfx {
 
 RasterUnit::RasterUnit(sc_core::sc_module_name name, const Clock& clock, sc_time quantum, const RasterParams& p,
-                       const Grain& g)
+                       const Grain& g, RasterAlgorithm algorithm)
     : PipelineUnit(name, clock, quantum), p_(p), grain_(g) {
+  core_.set_algorithm(algorithm);
   SC_THREAD(run);
 }
 

@@ -7,7 +7,7 @@
 
 #include "common/params.h"
 #include "common/unit_base.h"
-#include "raster/raster_core.h"
+#include "raster/raster_engine.h"
 
 namespace gfx {
 
@@ -15,15 +15,15 @@ class RasterUnit : public PipelineUnit {
  public:
   SC_HAS_PROCESS(RasterUnit);
   RasterUnit(sc_core::sc_module_name name, const Clock& clock, sc_time quantum, const RasterParams& p,
-             const Grain& g);
-  RasterCore& core() { return core_; }
+             const Grain& g, RasterAlgorithm algorithm);
+  RasterEngine& engine() { return core_; }
 
  private:
   void run();
   void charge();
   RasterParams p_;
   Grain grain_;
-  RasterCore core_;
+  RasterEngine core_;
   RasterStats charged_;
 };
 
