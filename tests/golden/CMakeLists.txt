@@ -10,7 +10,7 @@ target_compile_options(gfx_golden PRIVATE ${GFXSIM_WARNINGS})
 # gfx_model listed before GoogleTest on the link line: else gtest's weak
 # std::string instances are taken from the first model object defining one,
 # which may drag in SystemC units (and libsystemc's main wants sc_main).
-gfx_unit_test(gfx_golden_test SOURCES golden_flat_test.cpp golden_lit_test.cpp
+gfx_unit_test(gfx_golden_test SOURCES golden_flat_test.cpp golden_lit_test.cpp golden_harness_test.cpp
               LIBS gfx_golden gfx_reference gfx_model gfx_pipeline LABELS golden)
 
 add_executable(gfx_golden_table golden_table.cpp)

@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "call_recorder.h"
