@@ -191,9 +191,16 @@ std::string report_text(const nlohmann::json& j) {
                      t["height"].get<int>());
   out += fmt::format("frames  {}\n", j["frames"].size());
   if (j.contains("error")) out += fmt::format("error   {}\n", j["error"].get<std::string>());
-  out += "\nconfiguration\n";
+  // Only what differs from the defaults: report.json has every key.
+  Config defaults;
+  const nlohmann::json def = defaults.to_json();
+  std::string changed;
   for (const auto& [unit, keys] : j["config"].items())
-    for (const auto& [k, v] : keys.items()) out += fmt::format("  {:<28} {}\n", unit + "." + k, v.dump());
+    for (const auto& [k, v] : keys.items())
+      if (!def.contains(unit) || !def[unit].contains(k) || def[unit][k] != v)
+        changed += fmt::format("  {:<28} {}\n", unit + "." + k, v.dump());
+  out += "\nconfiguration: " + std::string(changed.empty() ? "all keys at their defaults" : "keys not at their defaults") +
+         " (every key is in report.json)\n" + changed;
 
   if (j.contains("units")) timing_text(j, out);
   out += "\ntotals\n";
