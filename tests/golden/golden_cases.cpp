@@ -111,7 +111,7 @@ GoldenGroup fill() {
 
 GoldenGroup lines_points_group() {
   return {"lines_points", "lines (strips, loops) and points, widths 1..5, flat and smooth, glColor3ub",
-          Tolerance::LinesPoints, primitive_traces(scene_of(kLineAndPointModes, true), "lines_points")};
+          Tolerance::Exact, primitive_traces(scene_of(kLineAndPointModes, true), "lines_points")};
 }
 
 GoldenGroup lines_points_float() {
@@ -128,13 +128,12 @@ GoldenGroup polygons_flat() {
 
 GoldenGroup polygons_smooth() {
   return {"polygons_smooth", "every polygon mode, smooth and flat, glColor3ub, one draw per batch",
-          Tolerance::Exact, primitive_traces(scene_of(kPolygonModes, true), "polygons"),
-          "triangle vertex order, clipped quad strips, byte colours"};
+          Tolerance::Exact, primitive_traces(scene_of(kPolygonModes, true), "polygons")};
 }
 
 GoldenGroup polygons_smooth_float() {
   return {"polygons_smooth_float", "the same polygons with glColor3f colours (k/4096)", Tolerance::Exact,
-          primitive_traces(scene_of(kPolygonModes, false), "polygons"), "triangle vertex order, clipped quad strips"};
+          primitive_traces(scene_of(kPolygonModes, false), "polygons")};
 }
 
 GoldenGroup quads_merged() {

@@ -14,9 +14,8 @@
 namespace gfx::golden {
 
 enum class Tolerance {
-  Exact,        // flat-coloured, aliased triangles: zero differing pixels
-  LinesPoints,  // aliased lines and points: the tolerance stated in the test
-  Lit,          // lit, smooth-shaded, depth-tested: max diff 2, PSNR >= 45 dB
+  Exact,  // unlit, aliased primitives: zero differing pixels
+  Lit,    // lit, smooth-shaded, depth-tested: max diff 2, PSNR >= 45 dB
 };
 
 struct GoldenTrace {

@@ -22,7 +22,6 @@ using namespace gfx::golden;
 std::string claim(Tolerance t) {
   switch (t) {
     case Tolerance::Exact: return "0 differing";
-    case Tolerance::LinesPoints: return "max 1, < 0.1%";
     case Tolerance::Lit: return "max 2, >= 45 dB";
   }
   return "";
