@@ -146,54 +146,52 @@ Image ReferenceRenderer::frame() const {
 
 std::string ReferenceRenderer::gl_renderer() const { return gl_renderer_; }
 
-// Mesa 22.3's display-list compiler crashes once a list being compiled has
-// called a list that does not exist yet (a forward reference, or one deleted
-// during the compile): a glBegin open at that call, or a later glBegin whose
-// vertices change format (a glNormal after the first glVertex), brings it
-// down; so does deleting, before glEndList, a list it called inside a
-// glBegin. Found by fuzzing; e.g. glNewList 2 GL_COMPILE, glCallList 9,
-// glBegin GL_LINE_STRIP, glVertex2f 0 0, glNormal3f 0 0 1, glEnd, glEndList.
-// The reference refuses a glBegin after such a call, such a call inside a
-// glBegin, and that deletion; lists calling existing lists, or spanning
-// glBegin/glEnd, are kept.
+// Mesa 22.3's display-list compiler crashes on lists that both hold a
+// glBegin and call a list that does not exist at that point (a forward
+// reference, or a list deleted during the compile), in either order: e.g.
+// glNewList 1 GL_COMPILE, glBegin GL_LINE_LOOP, glVertex2f 1 2, glNormal3f
+// 4 3 -2, glEnd, glCallList 4, glEndList (found by fuzzing, reproduced in C
+// on OSMesa). The reference refuses that mix; lists that call existing
+// lists, or hold glBegin without calls, are kept.
 void ReferenceRenderer::track_list_compile(const Call& c) {
   constexpr const char* kRefusal =
-      "{}: in this display list, calls to lists that are missing or deleted around a glBegin can "
-      "crash Mesa 22.3, so the reference refuses the trace";
+      "{}: a display list that holds a glBegin and calls a list not defined (or deleted) can crash "
+      "Mesa 22.3, so the reference refuses the trace";
   const auto refuse = [&] { throw ReplayError(fmt::format(kRefusal, trace::call_info(c.id).name)); };
   switch (c.id) {
     case CallId::glListBase: compiling_body_.sets_base = true; break;
     case CallId::glCallList:
     case CallId::glCallLists: {
+      // glIsList is refused (false) between an executed glBegin and glEnd,
+      // and the names of glCallLists need the base: both unknown count as
+      // missing.
+      bool missing = false;
       if (c.id == CallId::glCallList) {
         compiling_body_.calls.push_back(GLuint(c.args[0].u));
+        missing = !glIsList(GLuint(c.args[0].u));
       } else if (c.args[0].as_int() > 0 && call_lists_bytes(as_enum(c, 1)) > 0) {
         const auto names = decode_list_names(blocks_.resolve(c.args[2].ref), c.args[0].as_int(), as_enum(c, 1));
         compiling_body_.relative_calls.insert(compiling_body_.relative_calls.end(), names.begin(), names.end());
+        missing = !list_base_;
+        for (size_t k = 0; k < names.size() && !missing; ++k) missing = !glIsList(GLuint(names[k] + *list_base_));
       }
-      // glIsList is refused (false) between an executed glBegin and glEnd:
-      // then, and for any glCallLists, count the call as one to a missing list.
-      const bool missing = c.id == CallId::glCallLists ? c.args[0].as_int() > 0 : !glIsList(GLuint(c.args[0].u));
       list_calls_any_ = true;
-      list_calls_inside_begin_ = list_calls_inside_begin_ || list_begin_open_;
       if (!missing) break;
-      if (list_begin_open_) refuse();
+      if (list_had_begin_) refuse();
       list_calls_missing_ = true;
       break;
     }
     case CallId::glDeleteLists:
-      // Deleting may remove a list this one has called: refused when that
-      // call was inside a glBegin, else counted as a call to a missing list.
+      // Deleting may remove a list this one has called.
       if (!list_calls_any_) break;
-      if (list_begin_open_ || list_calls_inside_begin_) refuse();
+      if (list_had_begin_) refuse();
       list_calls_missing_ = true;
       break;
     case CallId::glBegin:
       if (c.args[0].as_enum() > 0xE) break;  // not a primitive mode: GL refuses it
       if (list_calls_missing_) refuse();
-      list_begin_open_ = true;
+      list_had_begin_ = true;
       break;
-    case CallId::glEnd: list_begin_open_ = false; break;
     default: break;
   }
 }
@@ -396,7 +394,7 @@ void ReferenceRenderer::new_list(const Call& c) {
   compiling_name_ = GLuint(index);
   compiling_mode_ = GLuint(get_integer(GL_LIST_MODE));
   compiling_body_ = {};
-  list_calls_any_ = list_calls_inside_begin_ = list_calls_missing_ = list_begin_open_ = false;
+  list_calls_any_ = list_calls_missing_ = list_had_begin_ = false;
 }
 
 void ReferenceRenderer::end_list() {
@@ -404,7 +402,7 @@ void ReferenceRenderer::end_list() {
   if (!compiling_list_ || get_integer(GL_LIST_INDEX) != 0) return;
   list_graph_.define(compiling_name_, std::move(compiling_body_));
   compiling_body_ = {};
-  compiling_list_ = list_calls_any_ = list_calls_inside_begin_ = list_calls_missing_ = list_begin_open_ = false;
+  compiling_list_ = list_calls_any_ = list_calls_missing_ = list_had_begin_ = false;
 }
 
 // Whether a glCallList now runs (and glListBase takes effect) rather than

@@ -99,9 +99,9 @@ class ReferenceRenderer {
   std::array<ClientArray, kArrayKinds> arrays_{};
   bool other_array_enabled_ = false;  // edge flag, index, fog or secondary colour
   bool lists_may_change_arrays_ = false;
-  // Display list being compiled (GL_LIST_INDEX != 0): whether it has called
-  // a list that did not exist and has a glBegin open, a mix Mesa 22.3
-  // crashes on (see track_list_compile).
+  // Display list being compiled (GL_LIST_INDEX != 0): whether it has
+  // called lists, lists that did not exist, and held a glBegin - a mix Mesa
+  // 22.3 crashes on (see track_list_compile).
   bool compiling_list_ = false;
   uint32_t compiling_name_ = 0;
   uint32_t compiling_mode_ = 0;  // GL_COMPILE or GL_COMPILE_AND_EXECUTE
@@ -109,9 +109,8 @@ class ReferenceRenderer {
   ListGraph list_graph_;
   std::optional<uint32_t> list_base_ = 0;  // nullopt once a list may have set it
   bool list_calls_any_ = false;
-  bool list_calls_inside_begin_ = false;
   bool list_calls_missing_ = false;
-  bool list_begin_open_ = false;
+  bool list_had_begin_ = false;
   std::string gl_renderer_;
 };
 

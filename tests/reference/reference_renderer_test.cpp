@@ -205,13 +205,18 @@ TEST(ReferenceRenderer, ListsSpanningBeginEndAreKeptButTheMesaCrashIsRefused) {
          make_call(CallId::glVertex2f, {1, 1}), make_call(CallId::glVertex2f, {-1, 1}), make_call(CallId::glEnd),
          present()});
   EXPECT_EQ(count(t.frames.at(0), kGreen), 64u);
-  // Calling a list not defined yet with a glBegin open crashes Mesa 22.3:
-  // refused at the call inside glBegin ...
+  // A list holding a glBegin and calling a list not defined yet crashes
+  // Mesa 22.3: refused at the call after a glBegin (open or closed) ...
   ReferenceRenderer r;
   r.execute(window(8, 8));
+  r.execute(make_call(CallId::glNewList, {1, GL_COMPILE}));
+  r.execute(make_call(CallId::glEndList));
   r.execute(make_call(CallId::glNewList, {2, GL_COMPILE}));
   r.execute(make_call(CallId::glBegin, {GL_TRIANGLES}));
   expect_trace_error(r, make_call(CallId::glCallList, {9}), "can crash Mesa 22.3");
+  r.execute(make_call(CallId::glEnd));
+  expect_trace_error(r, make_call(CallId::glCallList, {9}), "can crash Mesa 22.3");
+  EXPECT_NO_THROW(r.execute(make_call(CallId::glCallList, {1})));  // exists: fine
   // ... or at a glBegin after the call.
   ReferenceRenderer q;
   q.execute(window(8, 8));
