@@ -2,7 +2,7 @@
 # Speed of gfxsim's functional path next to Mesa llvmpipe on one thread
 # (LP_NUM_THREADS=1), on the bunny mesh and the fill scene at 1280x720, in
 # one process run (tests/bench/functional_bench.cpp says what is timed).
-# Prints one markdown table: median ms/frame each, the ratio, and gfxsim's
+# Prints one markdown table: median CPU and wall ms/frame each, the ratios, and gfxsim's
 # triangles/s and shaded fragments/s.
 #
 # Usage: scripts/bench_functional.sh [--replays R] [--frames F] [--mesh FILE]

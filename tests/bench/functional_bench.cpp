@@ -5,13 +5,15 @@
 // alike. A frame's time is everything between two presents (the trace's
 // calls, rasterization, and for llvmpipe the glFinish). The first frame of
 // each replay is left out on both sides: it holds llvmpipe's shader
-// compilation (each llvmpipe replay is on a fresh context, through
-// gfx::ref::time_replay as gfx_osmesa_replay --bench) and gfxsim's buffer
-// allocation. Nothing is written to disk.
+// compilation (each llvmpipe replay is on a fresh context, as
+// gfx_osmesa_replay --bench does) and gfxsim's buffer allocation. Nothing is
+// written to disk.
 //
-// Prints, per scene: median ms/frame of each, their ratio, and gfxsim's
-// triangles/s and shaded fragments/s (setup.triangles_out and
-// fragment.fragments_shaded per frame, over the median frame time).
+// Prints, per scene: median ms/frame of each, in process CPU time (all
+// threads; what counts on a shared, loaded machine) and in wall-clock time,
+// their ratios, and gfxsim's triangles/s and shaded fragments/s
+// (setup.triangles_out and fragment.fragments_shaded per frame, over the
+// median CPU time per frame).
 //
 // Usage: functional_bench [--replays R] [--frames F] [--mesh FILE]
 // Google Benchmark flags (--benchmark_*, passed by scripts/bench.sh) are
@@ -20,6 +22,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
+#include <utility>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -32,11 +36,10 @@
 #include "gl_frontend.h"
 #include "golden_compare.h"
 #include "reference_renderer.h"
-#include "replay_timing.h"
+#include "replay_timing.h"  // gfx::ref::median
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using gfx::trace::Call;
 
 struct Options {
@@ -45,10 +48,39 @@ struct Options {
   std::string mesh = gfx::golden::kBunnyPath;
 };
 
+// Wall-clock and process CPU time (all threads: llvmpipe rasterizes on its
+// own thread) since the last lap.
+class FrameTimer {
+ public:
+  FrameTimer() { restart(); }
+  void restart() { last_wall_ = wall_ms(), last_cpu_ = cpu_ms(); }
+  std::pair<double, double> lap() {
+    const double w = wall_ms(), c = cpu_ms();
+    const std::pair<double, double> d{w - last_wall_, c - last_cpu_};
+    last_wall_ = w;
+    last_cpu_ = c;
+    return d;
+  }
+
+ private:
+  static double wall_ms() {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+  static double cpu_ms() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+  }
+  double last_wall_ = 0, last_cpu_ = 0;
+};
+
 struct Samples {
-  std::vector<double> ms;            // measured frames' times
-  std::vector<double> triangles;     // gfxsim only: per measured frame
-  std::vector<double> fragments;
+  std::vector<double> wall_ms, cpu_ms;  // measured frames
+  std::vector<double> triangles, fragments;  // gfxsim only: per measured frame
+  void add(std::pair<double, double> t) {
+    wall_ms.push_back(t.first);
+    cpu_ms.push_back(t.second);
+  }
 };
 
 // 1.33e6 -> "1.33 M": rates of very different sizes in one column.
@@ -62,37 +94,38 @@ std::string si(double v) {
   return fmt::format("{:.3g}{}", v, kPrefix[p]);
 }
 
-double ms_since(Clock::time_point& last) {
-  const auto now = Clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(now - last).count();
-  last = now;
-  return ms;
-}
-
 void replay_gfxsim(const std::vector<Call>& calls, Samples& s) {
   gfx::FunctionalPipeline pipeline;
   gfx::Diagnostics diag;
   uint64_t frame = 0, tris_before = 0, frags_before = 0;
-  auto last = Clock::now();
+  FrameTimer timer;
   pipeline.set_frame_callback([&](const gfx::ColorSurface&, uint64_t) {
-    const double ms = ms_since(last);
+    const auto t = timer.lap();
     const gfx::PipelineStats st = pipeline.stats();
     if (frame++ > 0) {
-      s.ms.push_back(ms);
+      s.add(t);
       s.triangles.push_back(double(st.setup.triangles_out - tris_before));
       s.fragments.push_back(double(st.fragment.fragments_shaded - frags_before));
     }
     tris_before = st.setup.triangles_out;
     frags_before = st.fragment.fragments_shaded;
-    last = Clock::now();  // the stats query is not the frame's work
+    timer.restart();  // the stats query is not the frame's work
   });
   gfx::GlFrontEnd fe(pipeline, diag, "<bench>", gfx::trace::TraceFormat::Text);
   for (const Call& c : calls) fe.execute(c);
 }
 
+// As gfx::ref::time_replay (a fresh context per replay, its creation not
+// timed), with CPU time besides wall-clock time.
 void replay_llvmpipe(const std::vector<Call>& calls, Samples& s) {
-  const gfx::ref::ReplayTiming t = gfx::ref::time_replay(calls, {});
-  s.ms.insert(s.ms.end(), t.frame_ms.begin() + std::min<size_t>(1, t.frame_ms.size()), t.frame_ms.end());
+  gfx::ref::ReferenceRenderer renderer;
+  uint64_t frame = 0;
+  FrameTimer timer;
+  for (const Call& c : calls) {
+    if (!renderer.execute(c, /*borrow_data=*/true)) continue;
+    const auto t = timer.lap();
+    if (frame++ > 0) s.add(t);
+  }
 }
 
 struct Scene {
@@ -108,11 +141,13 @@ void run_scene(const Scene& scene, const Options& opt) {
     replay_llvmpipe(calls, m);
   }
   using gfx::ref::median;
-  const double g_ms = median(g.ms), m_ms = median(m.ms);
+  const double g_cpu = median(g.cpu_ms), m_cpu = median(m.cpu_ms);
+  const double g_wall = median(g.wall_ms), m_wall = median(m.wall_ms);
   const double tris = median(g.triangles), frags = median(g.fragments);
-  std::printf("| %s | %dx%d | %zu + %zu | %.2f | %.2f | %.2f | %.0f | %s | %.0f | %s |\n", scene.name.c_str(),
-              scene.gen.width, scene.gen.height, g.ms.size(), m.ms.size(), g_ms, m_ms, g_ms / m_ms, tris,
-              si(tris / (g_ms / 1e3)).c_str(), frags, si(frags / (g_ms / 1e3)).c_str());
+  std::printf("| %s | %dx%d | %zu + %zu | %.2f | %.2f | **%.2f** | %.2f | %.2f | %.2f | %.0f | %s | %.0f | %s |\n",
+              scene.name.c_str(), scene.gen.width, scene.gen.height, g.cpu_ms.size(), m.cpu_ms.size(), g_cpu, m_cpu,
+              g_cpu / m_cpu, g_wall, m_wall, g_wall / m_wall, tris, si(tris / (g_cpu / 1e3)).c_str(), frags,
+              si(frags / (g_cpu / 1e3)).c_str());
   std::fflush(stdout);
 }
 
@@ -168,10 +203,11 @@ int main(int argc, char** argv) {
     std::printf("gfxsim functional path vs %s, LP_NUM_THREADS=1; %d replays x %d frames, first frame of each "
                 "replay left out; medians\n\n",
                 probe.gl_renderer().c_str(), opt.replays, opt.frames);
-    std::printf("| scene | size | frames timed (gfxsim + llvmpipe) | gfxsim ms/frame | llvmpipe ms/frame "
-                "| ratio gfxsim/llvmpipe | gfxsim triangles/frame | gfxsim triangles/s | gfxsim fragments/frame "
-                "| gfxsim fragments/s |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| scene | size | frames timed (gfxsim + llvmpipe) | gfxsim CPU ms/frame | llvmpipe CPU ms/frame "
+                "| ratio (CPU) | gfxsim wall ms/frame | llvmpipe wall ms/frame | ratio (wall) "
+                "| gfxsim triangles/frame | gfxsim triangles/s (CPU) | gfxsim fragments/frame "
+                "| gfxsim fragments/s (CPU) |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     run_scene({"mesh bunny", bunny}, opt);
     run_scene({"fill 8 quads", fill}, opt);
   } catch (const std::exception& e) {
