@@ -12,6 +12,12 @@
 // calls glFinish, after which frame() holds the image.
 // GALLIUM_DRIVER is set to llvmpipe unless the environment already names a
 // driver; LP_NUM_THREADS is left to the caller.
+//
+// Robustness: GL itself is trusted with bad values (it raises a GL error and
+// ignores the call), but calls that would make GL read outside client
+// memory, crash Mesa 22.3 (found by fuzzing) or run for minutes are refused
+// with a TraceError instead of being passed on: see client_memory.h,
+// reference_arrays.cpp, reference_lists.cpp and the limits below.
 #pragma once
 
 #include <array>
@@ -76,10 +82,20 @@ class ReferenceRenderer {
   void make_current();
   void on_window(const trace::Call& c);
   void run_renderer_call(const trace::Call& c);
+  // Client arrays (reference_arrays.cpp).
+  void enable(const trace::Call& c);
   void set_pointer(const trace::Call& c, ArrayKind kind);
+  void interleaved_arrays(const trace::Call& c);
+  void draw_arrays(const trace::Call& c);
+  void array_element(const trace::Call& c);
   void sync_arrays(const Resolved* candidate);
   void check_enabled_arrays(int64_t first, int64_t last) const;
   void draw_elements(const trace::Call& c, bool ranged);
+  // Display lists (reference_lists.cpp).
+  void track_list_compile(const trace::Call& c);
+  void list_base(const trace::Call& c);
+  void gen_lists(const trace::Call& c);
+  void delete_lists(const trace::Call& c);
   void call_list(const trace::Call& c);
   void call_lists(const trace::Call& c);
   void check_list_budget(const char* call, const std::vector<uint32_t>& names, std::optional<uint32_t> add);
@@ -87,7 +103,6 @@ class ReferenceRenderer {
   void new_list(const trace::Call& c);
   void end_list();
   void tex_image_2d(const trace::Call& c);
-  void track_list_compile(const trace::Call& c);
   [[noreturn]] void fail(const trace::Call& c, const std::string& what) const;
 
   TraceSource source_;
