@@ -2,9 +2,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Tier 1: unit tests of plain C++ cores (no SystemC elaboration).
+add_library(gfx_unit_sc_stub OBJECT unit_sc_main_stub.cpp)
 function(gfx_unit_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
+  add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:gfx_unit_sc_stub>)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_options(${name} PRIVATE ${GFXSIM_WARNINGS})
   target_compile_definitions(${name} PRIVATE GFXSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -35,7 +36,7 @@ function(gfx_systemc_test name)
 endfunction()
 
 # One folder per area; each adds its own tests.
-set(GFX_TEST_AREAS trace gen reference pipeline model cli golden apitrace recorded)
+set(GFX_TEST_AREAS trace gen reference pipeline model cli golden apitrace recorded timed tools)
 if(GFXSIM_BUILD_BENCH)
   list(APPEND GFX_TEST_AREAS bench)
 endif()
