@@ -56,7 +56,7 @@ void add_timing(nlohmann::json& j, const TimingResult& t) {
       f["bottleneck"] = ft.bottleneck;
       f["rendered_at_us"] = ft.rendered_at_us;
       f["swapped_at_us"] = ft.swapped_at_us;
-      f["shown_at_us"] = ft.shown_at_us;
+      f["shown_at_us"] = ft.shown_at_us < 0 ? nlohmann::json() : nlohmann::json(ft.shown_at_us);
       f["busy_cycles"] = ft.busy;
     }
   }
@@ -140,10 +140,10 @@ void timing_text(const nlohmann::json& j, std::string& out) {
   out += "\n  frame        cycles  render cycles  bottleneck       rendered us    swapped us      shown us\n";
   for (const auto& f : j["frames"]) {
     if (!f.contains("cycles")) continue;
-    out += fmt::format("  {:>5} {:>13.0f} {:>14.0f}  {:<14} {:>13.1f} {:>13.1f} {:>13.1f}\n", f["index"].get<uint64_t>(),
+    const std::string shown = f["shown_at_us"].is_null() ? "never" : fmt::format("{:.1f}", f["shown_at_us"].get<double>());
+    out += fmt::format("  {:>5} {:>13.0f} {:>14.0f}  {:<14} {:>13.1f} {:>13.1f} {:>13}\n", f["index"].get<uint64_t>(),
                        f["cycles"].get<double>(), f["render_cycles"].get<double>(), f["bottleneck"].get<std::string>(),
-                       f["rendered_at_us"].get<double>(), f["swapped_at_us"].get<double>(),
-                       f["shown_at_us"].get<double>());
+                       f["rendered_at_us"].get<double>(), f["swapped_at_us"].get<double>(), shown);
   }
 }
 

@@ -12,6 +12,7 @@
 #include "config.h"
 #include "diagnostics.h"
 #include "gl_frontend.h"
+#include "image.h"
 #include "pipeline_stats.h"
 #include "trace_io.h"
 #include "video_controller.h"
@@ -66,7 +67,7 @@ struct FrameTiming {
   double render_cycles = 0;  // GPU cycles from the previous swap (when the frame could start) to its end
   double rendered_at_us = 0; // in memory (the ROP's flush)
   double swapped_at_us = 0;  // on the front buffer
-  double shown_at_us = 0;    // end of the first refresh that showed it
+  double shown_at_us = -1;   // end of the first refresh that showed it; -1: never shown (replaced before scan-out, vsync off)
   std::string bottleneck;    // the unit busy or waiting for memory the longest during the frame
   std::map<std::string, double> busy;   // per unit, cycles of its clock, during the frame
   std::map<std::string, double> stall;  // per unit: waiting for memory or the display
@@ -113,6 +114,10 @@ struct RunResult {
   std::string error;  // a trace error that stopped the run (frames before it are kept)
   std::optional<TimingResult> timing;
 };
+
+// An image of `height` rows of `width` RGBA8 pixels, `pitch` bytes apart,
+// top row first (a colour buffer or a scanned-out refresh).
+Image image_of_rows(int width, int height, const uint8_t* rows, size_t pitch);
 
 // Throws trace::TraceError when the trace cannot be opened at all; a trace
 // error later is returned in RunResult::error after the frames before it.

@@ -61,6 +61,15 @@ sc_time SystemBus::write(int m, const std::vector<MemAccess>& a, sc_time at) {
   return accepted;
 }
 
+sc_time SystemBus::drain(int m, sc_time at) {
+  MasterQueue& q = queues_[m];
+  while (q.posted > 0) {
+    q.waiting_for_drain = true;
+    sc_core::wait(q.drained);
+  }
+  return std::max(at, q.last_write_done);
+}
+
 void SystemBus::arbiter() {
   sc_time settled = sc_core::sc_max_time();
   while (true) {
@@ -150,9 +159,14 @@ void SystemBus::grant(int m, const sc_time& now) {
   }
   if (r.write) {
     --q.posted;
+    q.last_write_done = bus_free_;
     if (q.waiting_for_credit) {
       q.waiting_for_credit = false;
       q.credit.notify(d);
+    }
+    if (q.posted == 0 && q.waiting_for_drain) {
+      q.waiting_for_drain = false;
+      q.drained.notify(d);
     }
   } else {
     *r.finish_time = bus_free_ + memory_.read_latency();

@@ -45,6 +45,7 @@ class SystemBus : public sc_core::sc_module, public BusPort {
   using BusPort::write;
   sc_time read(int master, const std::vector<MemAccess>& a, sc_time at) override;
   sc_time write(int master, const std::vector<MemAccess>& a, sc_time at) override;
+  sc_time drain(int master, sc_time at) override;
 
   const std::vector<BusMasterStats>& masters() const { return stats_; }
   sc_time busy_time() const { return busy_; }
@@ -67,6 +68,9 @@ class SystemBus : public sc_core::sc_module, public BusPort {
     int posted = 0;  // outstanding posted writes
     sc_core::sc_event credit;
     bool waiting_for_credit = false;
+    sc_core::sc_event drained;
+    bool waiting_for_drain = false;
+    sc_time last_write_done;
     int64_t priority = 0, weight = 1, grants_left = 0;
   };
 

@@ -80,17 +80,26 @@ struct Top {
         clip("clip", gpu, quantum, c.clip, grain),
         setup("setup", gpu, quantum, c.setup,
               c.raster.fill_convention == "top_left" ? FillConvention::TopLeft : FillConvention::BottomLeft),
-        raster("raster", gpu, quantum, c.raster, grain, raster_algorithm_from_name(c.raster.algorithm)),
+        raster("raster", gpu, quantum, c.raster, grain),
         depth("depth", gpu, quantum, c.depth, c.rop.clear_bytes_per_cycle, fb_port(), fb.layout(), grain),
         fragment("fragment", gpu, quantum, c.fragment),
-        aa("aa", gpu, quantum),
+        aa("aa", gpu, quantum, c.raster, c.rop.clear_bytes_per_cycle, fb_port(), fb.layout(),
+           [this](const std::string& region, uint64_t bytes) {
+             Memory& m = fbmem ? *fbmem : sysmem;
+             const uint64_t addr = m.map_region(region, bytes);
+             return std::pair<uint64_t, uint8_t*>{addr, m.data(addr)};
+           }),
         rop("rop", gpu, quantum, c.rop, fb_port(), fb.layout(), grain),
         video("video", c.display, fb_port(), fb, quantum) {
     dp.connect(&doorbell, &commands);
     vertex.connect(&commands, &prims_clip);
     clip.connect(&prims_clip, &prims_setup);
     setup.connect(&prims_setup, &prims_raster);
-    raster.connect(&prims_raster, &blocks_depth);
+    // With antialiasing the AA unit takes the primitives: depth and
+    // fragment units are bypassed (they see no work).
+    const bool aa_on = c.raster.aa != "none";
+    setup.stage().core().set_conservative_bounds(aa_on);
+    raster.connect(&prims_raster, aa_on ? &blocks_aa : &blocks_depth);
     depth.connect(&blocks_depth, &blocks_fragment);
     fragment.connect(&blocks_fragment, &blocks_aa);
     aa.connect(&blocks_aa, &blocks_rop);
@@ -120,9 +129,10 @@ struct Top {
     s.fragment = fragment.core().stats();
     s.depth = depth.core().stats();
     s.rop = rop.core().stats();
-    s.clear.clears = rop.clear_stats().clears + depth.clear_stats().clears;
+    s.clear.clears = rop.clear_commands();
     s.clear.color_pixels = rop.clear_stats().color_pixels;
     s.clear.depth_pixels = depth.clear_stats().depth_pixels;
+    s.aa = aa.stage().stats();
     return s;
   }
 };
@@ -158,12 +168,6 @@ BusTiming bus_timing(SystemBus& b, const sc_time& total, const BusParams& p) {
   t.row_hits = b.memory().stats().row_hits;
   t.row_misses = b.memory().stats().row_misses;
   return t;
-}
-
-Image image_of(const std::vector<uint8_t>& rgba, int w, int h) {
-  Image img(static_cast<uint32_t>(w), static_cast<uint32_t>(h));
-  std::copy(rgba.begin(), rgba.end(), img.rgba.begin());
-  return img;
 }
 
 }  // namespace
@@ -260,18 +264,20 @@ RunResult run_timed(const RunOptions& opt, Config& config, Diagnostics& diag) {
       if (f < timings.size()) timings[f].shown_at_us = us(now);
       if (opt.write_frames && f >= opt.first_frame && f <= opt.last_frame) {
         const std::string file = fmt::format("frames/frame_{:04}.png", f);
-        write_png(opt.out_dir + "/" + file, image_of(rgba, L.width, L.height));
+        write_png(opt.out_dir + "/" + file, image_of_rows(L.width, L.height, rgba.data(), static_cast<size_t>(L.width) * 4));
         for (FrameRecord& rec : r.frames)
           if (rec.index == f) rec.file = file;
       }
     }
     if (!opt.scanout_dir.empty())
-      write_png(fmt::format("{}/refresh_{:05}.png", opt.scanout_dir, scan_index++), image_of(rgba, L.width, L.height));
+      write_png(fmt::format("{}/refresh_{:05}.png", opt.scanout_dir, scan_index++), image_of_rows(L.width, L.height, rgba.data(), static_cast<size_t>(L.width) * 4));
     (void)refresh;
   };
   top->video.done = [&] {
     if (shown > last_wanted) return true;  // --frames: the last wanted frame is on screen
-    return pipeline_done && shown >= presented;
+    // Without vsync a frame may be replaced before any of it is scanned out,
+    // so the run ends once the last presented frame has reached the screen.
+    return pipeline_done && (presented == 0 || (presented <= was_shown.size() && was_shown[presented - 1]));
   };
 
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
@@ -281,6 +287,7 @@ RunResult run_timed(const RunOptions& opt, Config& config, Diagnostics& diag) {
   r.width = top->fb.layout().width;
   r.height = top->fb.layout().height;
   r.total = stat_table(top->pipeline_stats());
+  for (const RasterCounter& k : top->raster.engine().counters()) r.total[k.key] = {k.value, k.unit, k.description};
   r.front_end = top->cpu->front_end().stats();
   r.error = top->cpu->error();
 
@@ -300,6 +307,12 @@ RunResult run_timed(const RunOptions& opt, Config& config, Diagnostics& diag) {
                       top->depth.cache().stats().writebacks});
   t.caches.push_back({"color", top->rop.cache().stats().hits, top->rop.cache().stats().misses,
                       top->rop.cache().stats().writebacks});
+  if (top->aa.stage().active()) {
+    const TileCacheStats& ac = top->aa.color_cache_stats();
+    const TileCacheStats& az = top->aa.depth_cache_stats();
+    t.caches.push_back({"aa_color", ac.hits, ac.misses, ac.writebacks});
+    t.caches.push_back({"aa_depth", az.hits, az.misses, az.writebacks});
+  }
   t.vertex_cache = {top->vertex.unit_stats().cache_hits, top->vertex.unit_stats().cache_misses};
   const VideoTimings& vt = top->video.timings();
   const VideoStats& vs = top->video.stats();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/timing.h"
+#include "fragment/fragment_core.h"
 
 namespace gfx {
 
@@ -95,6 +96,24 @@ inline MemAccess TileCache::tile_access(int64_t tile, uint64_t base, uint64_t pi
   a.rows = static_cast<uint32_t>(std::max(0, h));
   a.pitch = pitch;
   return a;
+}
+
+// The bus traffic of a window of 4x4 blocks through `cache`: the tiles they
+// miss are read (when `read_on_miss`) as one blocking request, the dirty
+// tiles they evict written back as one posted write. `tile(t)` gives the
+// memory rectangle of tile t.
+template <class Tile>
+void window_traffic(TileCache& cache, const std::vector<const FragmentBlock*>& blocks, bool write,
+                    bool read_on_miss, Tile&& tile, BusPort& bus, int master, TimedUnit& unit) {
+  std::vector<MemAccess> reads, writes;
+  for (const FragmentBlock* b : blocks) {
+    const TileCache::Access a = cache.access(b->x, b->y, write);
+    if (a.hit) continue;
+    if (a.evict_dirty) writes.push_back(tile(a.evicted_tile));
+    if (read_on_miss) reads.push_back(tile(cache.tile_of(b->x, b->y)));
+  }
+  if (!writes.empty()) unit.stall_until(bus.write(master, writes, unit.local_time()));
+  if (!reads.empty()) unit.stall_until(bus.read(master, reads, unit.local_time()));
 }
 
 }  // namespace gfx

@@ -93,7 +93,7 @@ class TimedUnit : public sc_core::sc_module {
 
 struct FifoStats {
   uint64_t items = 0;
-  uint64_t full_stalls = 0;   // pushes that had to wait for space
+  uint64_t full_stalls = 0;   // pushes whose slot was freed after the producer was ready (time stamps, not scheduling)
   sc_time residence;          // sum over items of (pop - push) time: Little's law gives the mean occupancy
 };
 
@@ -167,17 +167,25 @@ TimedFifo<T>::TimedFifo(std::string name, size_t depth)
 
 template <class T>
 void TimedFifo<T>::put(TimedUnit& producer, T item) {
+  bool waited = false;
   if (q_.size() >= depth_) {
-    ++stats_.full_stalls;
     while (q_.size() >= depth_) {
       producer_waiting_ = true;
       sc_core::wait(not_full_);
     }
-    producer.resume_after_wait();
+    waited = true;
   }
+  // The wait for room is blocked time up to the (time-stamped) pop that
+  // freed the slot, whatever SystemC's scheduling: so it does not depend on
+  // the quantum. Only then catch up with the kernel's time, if behind.
   sc_time entry = producer.local_time();
   if (pushed_ >= depth_) entry = std::max(entry, pop_time_[pushed_ % depth_]);
+  if (entry > producer.local_time()) ++stats_.full_stalls;
   producer.blocked_until(entry);
+  if (waited) {
+    producer.resume_after_wait();
+    entry = std::max(entry, producer.local_time());
+  }
   q_.push_back(Entry{std::move(item), entry});
   ++pushed_;
   if (timeline_) timeline_->counter(name_, entry, static_cast<int64_t>(q_.size()));
@@ -236,6 +244,10 @@ class BusPort {
   // Posted write issued at `at`: returns the time it was accepted (later
   // than `at` only when the master's write buffer was full).
   virtual sc_time write(int master, const std::vector<MemAccess>& a, sc_time at) = 0;
+  // Blocks until every write the master has posted has moved to memory;
+  // returns that time (at least `at`). A unit calls it before it reports
+  // work done that others will read (a frame before its swap).
+  virtual sc_time drain(int master, sc_time at) = 0;
   sc_time read(int master, const MemAccess& a, sc_time at) { return read(master, std::vector<MemAccess>{a}, at); }
   sc_time write(int master, const MemAccess& a, sc_time at) { return write(master, std::vector<MemAccess>{a}, at); }
 };

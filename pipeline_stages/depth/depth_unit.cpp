@@ -16,11 +16,14 @@ DepthUnit::DepthUnit(sc_core::sc_module_name name, const Clock& clock, sc_time q
 }
 
 void DepthUnit::write_back(int64_t tile) {
-  bus_.write(master_, cache_.tile_access(tile, fb_.depth_addr, fb_.pitch, 4, fb_.width, fb_.height), local_time());
+  stall_until(bus_.write(master_, cache_.tile_access(tile, fb_.depth_addr, fb_.pitch, 4, fb_.width, fb_.height), local_time()));
 }
 
 void DepthUnit::flush() {
   for (int64_t t : cache_.flush()) write_back(t);
+  // A frame's depth traffic belongs to that frame: it has moved before the
+  // frame's end passes on.
+  stall_until(bus_.drain(master_, local_time()));
 }
 
 void DepthUnit::blocks(std::vector<Work>& group) {
@@ -30,34 +33,28 @@ void DepthUnit::blocks(std::vector<Work>& group) {
   core_.set_state(state.depth);
   const DepthSurface z = fb_.depth();
   const auto tile = [&](int64_t t) { return cache_.tile_access(t, fb_.depth_addr, fb_.pitch, 4, fb_.width, fb_.height); };
-  std::vector<MemAccess> reads, writes;
   const size_t window = static_cast<size_t>(p_.prefetch_blocks);
-  // Blocks in order across the group, `window` at a time: their misses,
+  // Blocks in order across the group, `window` at a time: their misses as
   // one request, then the tests.
-  std::vector<std::pair<Work*, size_t>> pending;
+  std::vector<BlockWork*> pending;
+  std::vector<const FragmentBlock*> blocks;
+  std::vector<const std::vector<SetupTriangle>*> setups;
   const auto run_window = [&] {
-    for (auto [w, k] : pending) {
-      const FragmentBlock& b = w->blocks[k].block;
-      const TileCache::Access a = cache_.access(b.x, b.y, state.depth.write_mask);
-      if (a.hit) continue;
-      if (a.evict_dirty) writes.push_back(tile(a.evicted_tile));
-      reads.push_back(tile(cache_.tile_of(b.x, b.y)));
-    }
-    if (!writes.empty()) bus_.write(master_, writes, local_time());
-    if (!reads.empty()) stall_until(bus_.read(master_, reads, local_time()));
-    reads.clear();
-    writes.clear();
+    window_traffic(cache_, blocks, state.depth.write_mask, true, tile, bus_, master_, *this);
     work(p_.cycles_per_block * static_cast<double>(pending.size()));
-    for (auto [w, k] : pending) {
-      BlockWork& bw = w->blocks[k];
-      fragment_.compute_depth((*w->setups)[bw.primitive], bw.block);
-      core_.test(bw.block, z);
+    for (size_t k = 0; k < pending.size(); ++k) {
+      fragment_.compute_depth((*setups[k])[pending[k]->primitive], pending[k]->block);
+      core_.test(pending[k]->block, z);
     }
     pending.clear();
+    blocks.clear();
+    setups.clear();
   };
   for (Work& w : group)
-    for (size_t k = 0; k < w.blocks.size(); ++k) {
-      pending.emplace_back(&w, k);
+    for (BlockWork& bw : w.blocks) {
+      pending.push_back(&bw);
+      blocks.push_back(&bw.block);
+      setups.push_back(w.setups.get());
       if (pending.size() >= window) run_window();
     }
   if (!pending.empty()) run_window();
@@ -78,7 +75,7 @@ void DepthUnit::clear(const Work& w) {
   MemAccess a{fb_.depth_addr + static_cast<uint64_t>(r.y0) * fb_.pitch + static_cast<uint64_t>(r.x0) * 4,
               static_cast<uint32_t>((r.x1 - r.x0) * 4), static_cast<uint32_t>(r.y1 - r.y0), fb_.pitch};
   work(static_cast<double>(a.bytes()) / clear_rate_);
-  bus_.write(master_, a, local_time());
+  stall_until(bus_.write(master_, a, local_time()));
 }
 
 void DepthUnit::run() {
@@ -97,9 +94,7 @@ void DepthUnit::run() {
       case WorkKind::Resize: cache_.invalidate(); break;
       default: break;
     }
-    const bool end = w.kind == WorkKind::End;
-    give(std::move(w));
-    if (end) return;
+    if (pass_on(std::move(w))) return;
   }
 }
 

@@ -15,7 +15,10 @@ void RopUnit::flush() {
   std::vector<MemAccess> writes;
   for (int64_t t : cache_.flush())
     writes.push_back(cache_.tile_access(t, fb_.back_addr(), fb_.pitch, 4, fb_.width, fb_.height));
-  bus_.write(master_, writes, local_time());
+  stall_until(bus_.write(master_, writes, local_time()));
+  // Done means in memory: whoever reads the frame (the swap, the video
+  // controller) must not see it before its last posted write has moved.
+  stall_until(bus_.drain(master_, local_time()));
 }
 
 void RopUnit::blocks(const std::vector<Work>& group) {
@@ -28,20 +31,10 @@ void RopUnit::blocks(const std::vector<Work>& group) {
   const bool reads_dst = core_.reads_destination();
   const double cycles = state->blend.enabled ? p_.blend_cycles_per_block : p_.cycles_per_block;
   const auto tile = [&](int64_t t) { return cache_.tile_access(t, fb_.back_addr(), fb_.pitch, 4, fb_.width, fb_.height); };
-  std::vector<MemAccess> reads, writes;
   std::vector<const FragmentBlock*> pending;
   const size_t window = static_cast<size_t>(p_.prefetch_blocks);
   const auto run_window = [&] {
-    for (const FragmentBlock* b : pending) {
-      const TileCache::Access a = cache_.access(b->x, b->y, true);
-      if (a.hit) continue;
-      if (a.evict_dirty) writes.push_back(tile(a.evicted_tile));
-      if (reads_dst) reads.push_back(tile(cache_.tile_of(b->x, b->y)));
-    }
-    if (!writes.empty()) bus_.write(master_, writes, local_time());
-    if (!reads.empty()) stall_until(bus_.read(master_, reads, local_time()));
-    reads.clear();
-    writes.clear();
+    window_traffic(cache_, pending, true, reads_dst, tile, bus_, master_, *this);
     work(cycles * static_cast<double>(pending.size()));
     for (const FragmentBlock* b : pending) core_.write(*b, color);
     pending.clear();
@@ -55,6 +48,9 @@ void RopUnit::blocks(const std::vector<Work>& group) {
 }
 
 void RopUnit::clear(const Work& w) {
+  // Every glClear reaches the ROP, whichever buffers it names: the command
+  // count lives here, the depth unit's clear_stats count only its pixels.
+  if (fb_.back_color().valid()) ++clear_commands_;
   const auto& cm = w.clear.state->blend.color_mask;
   if (!(w.clear.mask & GL_COLOR_BUFFER_BIT) || !(cm[0] || cm[1] || cm[2] || cm[3])) return;
   ClearCommand c = w.clear;
@@ -66,7 +62,7 @@ void RopUnit::clear(const Work& w) {
   MemAccess a{fb_.back_addr() + static_cast<uint64_t>(r.y0) * fb_.pitch + static_cast<uint64_t>(r.x0) * 4,
               static_cast<uint32_t>((r.x1 - r.x0) * 4), static_cast<uint32_t>(r.y1 - r.y0), fb_.pitch};
   work(static_cast<double>(a.bytes()) / p_.clear_bytes_per_cycle);
-  bus_.write(master_, a, local_time());
+  stall_until(bus_.write(master_, a, local_time()));
 }
 
 void RopUnit::run() {

@@ -39,6 +39,7 @@ class RopUnit : public PipelineUnit {
   RopCore& core() { return core_; }
   const TileCache& cache() const { return cache_; }
   const ClearStats& clear_stats() const { return clear_stats_; }
+  uint64_t clear_commands() const { return clear_commands_; }
 
  private:
   void run();
@@ -54,6 +55,7 @@ class RopUnit : public PipelineUnit {
   RopCore core_;
   TileCache cache_;
   ClearStats clear_stats_;
+  uint64_t clear_commands_ = 0;
   const RenderState* bound_ = nullptr;
 };
 

@@ -225,7 +225,7 @@ TEST_F(ClientArrays, OutOfRangeIsATraceErrorWithTheLocation) {
   e = error_of(make_call(CallId::glDrawElements, {GL_TRIANGLES, 3, GL_UNSIGNED_SHORT, 2}));
   EXPECT_THAT(e, HasSubstr("front.gtr:" + std::to_string(feed.line()) + ": error: vertex array"));
   e = error_of(make_call(CallId::glDrawElements, {GL_TRIANGLES, 4, GL_UNSIGNED_SHORT, 2}));  // 8 bytes of 6
-  EXPECT_THAT(e, HasSubstr("indices need 8 bytes of data block 2"));
+  EXPECT_THAT(e, HasSubstr("indices: 8 bytes at offset 0 run past the end of data block 2 (6 bytes)"));
   feed(CallId::glBegin, {GL_POINTS});
   e = error_of(make_call(CallId::glArrayElement, {4}));
   EXPECT_THAT(e, HasSubstr(": error: vertex array reads"));

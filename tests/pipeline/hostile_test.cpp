@@ -222,7 +222,7 @@ void expect_conservation(const PipelineStats& s) {
 // Identity matrices: glVertex4d gives clip coordinates directly. Each
 // coordinate is, with some probability, replaced by a hostile value. Not
 // here: magnitudes whose ratio to another coordinate of the triangle
-// underflows float (see DISABLED_HugeWClipUnderflowLightsOutsideTheVolume).
+// underflows float (see HugeWClipUnderflowLightsOutsideTheVolume).
 TEST(Hostile, RandomClipCoordinates) {
   HostileRig r(48, 40);
   r.viewport(0, 0, 48, 40);
@@ -269,10 +269,9 @@ TEST(Hostile, RandomClipCoordinates) {
 // then holds vertices outside the clip volume, whose window positions are
 // mirrored: of 631 pixels lit, 629 lie outside the clipped triangle, and 325
 // pixels well inside it stay dark. Mesa's draw module does the same computation
-// (MESA_RULES.md section 4); the issue asks for no stray pixels.
-// DISABLED: bug, pipeline_stages/clip/clip_core.cpp clip_triangle, the
-// lerp(*cur, *prev, dp / denom) / lerp(*prev, *cur, -dp_prev / denom) calls.
-TEST(Hostile, DISABLED_HugeWClipUnderflowLightsOutsideTheVolume) {
+// (MESA_RULES.md section 4); the issue asks for no stray pixels. Fixed by
+// clipping such a triangle again in double precision (clip_core.cpp).
+TEST(Hostile, HugeWClipUnderflowLightsOutsideTheVolume) {
   HostileRig r(48, 40);
   r.viewport(0, 0, 48, 40);
   const H a{0, -1.5, 0, 3e38}, b{-0.25, -0.5, 0, -0.125}, c{-2.75, -0.375, 1.25, 0.875};
@@ -627,10 +626,9 @@ TEST(Hostile, RandomDrawsInEveryModeAndState) {
 // and setup.triangles_in no longer equals what left plus what was dropped.
 // Here, no triangle at all: a zero-length line (got zero_area 1), and a
 // line and a point inside the view volume but outside the scissor
-// rectangle (got empty_bounds 2).
-// DISABLED: bug, pipeline_stages/setup/setup_core.cpp setup_line /
-// setup_point (++stats_.zero_area, ++stats_.out_of_range, ++stats_.empty_bounds).
-TEST(Hostile, DISABLED_LineAndPointDropsAreNotCountedAsTriangles) {
+// rectangle (got empty_bounds 2). Fixed: lines and points have their own
+// drop counters (setup_core.cpp).
+TEST(Hostile, LineAndPointDropsAreNotCountedAsTriangles) {
   HostileRig r(32, 32, true);
   r.viewport(0, 0, 32, 32);
   r.draw(GL_LINES, {{5, 5, 0, 1}, {5, 5, 0, 1}});
