@@ -16,5 +16,6 @@ void add_run_command(CLI::App& app, int& status);
 void add_trace_command(CLI::App& app, int& status);
 void add_gen_command(CLI::App& app, int& status);
 void add_config_command(CLI::App& app, int& status);
+void add_compare_command(CLI::App& app, int& status);
 
 }  // namespace gfx::cli

@@ -19,6 +19,7 @@ int sc_main(int argc, char* argv[]) {
   gfx::cli::add_trace_command(app, status);
   gfx::cli::add_gen_command(app, status);
   gfx::cli::add_config_command(app, status);
+  gfx::cli::add_compare_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
