@@ -9,6 +9,8 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "aa/aa_options.h"
+
 namespace gfx {
 namespace {
 
@@ -240,6 +242,14 @@ Config Config::load(const std::string& toml_path, const std::vector<std::string>
     throw ConfigError(fmt::format("{}: error: unknown configuration key '{}' (known keys: {}; see "
                                   "'gfxsim config dump')",
                                   e.origin, key, list));
+  }
+  // Keys that are valid alone but not together (antialiasing: which sample
+  // counts a mode has); the message starts with the key it blames.
+  if (const std::string e = aa_config_error(c.raster, c.sim.mode == "timed"); !e.empty()) {
+    const auto it = entries.find(e.substr(0, e.find(':')));
+    const auto aa = entries.find("raster.aa");
+    const std::string origin = it != entries.end() ? it->second.origin : aa != entries.end() ? aa->second.origin : "configuration";
+    throw ConfigError(fmt::format("{}: error: {}", origin, e));
   }
   return c;
 }

@@ -108,6 +108,14 @@ class GlFrontEnd {
   ArrayBindings bindings(const trace::Call& c, uint32_t max_index, bool need_position = true);
   std::vector<InputVertex> fetch_range(const trace::Call& c, const uint32_t* indices, uint32_t count,
                                        uint32_t first, uint32_t max_index);
+  // The data block `ref` names, which must hold `bytes` from its offset
+  // (what: "indices", "pointer", ...); a missing or short one is a
+  // trace error.
+  std::shared_ptr<const Block> block_at(const trace::Call& c, const trace::DataRef& ref, uint64_t bytes,
+                                        const char* what) const;
+  // Reads `count` indices of `type` at `ref` into `out`, with their range.
+  void read_indices(const trace::Call& c, int64_t count, GLenum type, const trace::DataRef& ref,
+                    std::vector<uint32_t>& out, uint32_t& lo, uint32_t& hi) const;
   void gl_error(const trace::Call& c, const char* error, const std::string& detail = {});
   void unmodelled(const trace::Call& c, const std::string& what);
   [[noreturn]] void fail(const trace::Call& c, const std::string& message) const;

@@ -82,10 +82,35 @@ void GlFrontEnd::pointer_call(const Call& c) {
   p.stride = static_cast<int>(std::min<int64_t>(stride, 1 << 20));
   p.offset = ref.offset;
   p.block.reset();
-  if (!ref.is_null()) {
-    auto it = blocks_.find(ref.id);
-    if (it == blocks_.end()) fail(c, fmt::format("pointer @{} names no data block defined before it", ref.id));
-    p.block = it->second;
+  if (!ref.is_null()) p.block = block_at(c, ref, 0, "pointer");  // its extent is checked at each draw
+}
+
+std::shared_ptr<const GlFrontEnd::Block> GlFrontEnd::block_at(const Call& c, const trace::DataRef& ref,
+                                                              uint64_t bytes, const char* what) const {
+  if (ref.is_null()) fail(c, fmt::format("{} is null", what));
+  auto it = blocks_.find(ref.id);
+  if (it == blocks_.end()) fail(c, fmt::format("{} @{} names no data block defined before it", what, ref.id));
+  const uint64_t need = ref.offset + bytes;
+  if (need > it->second->bytes.size())
+    fail(c, fmt::format("{}: {} bytes at offset {} run past the end of data block {} ({} bytes)", what, bytes,
+                        ref.offset, ref.id, it->second->bytes.size()));
+  return it->second;
+}
+
+void GlFrontEnd::read_indices(const Call& c, int64_t count, GLenum type, const trace::DataRef& ref,
+                              std::vector<uint32_t>& out, uint32_t& lo, uint32_t& hi) const {
+  const uint32_t isize = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
+  const auto blk = block_at(c, ref, static_cast<uint64_t>(count) * isize, "indices");
+  out.resize(static_cast<size_t>(count));
+  const uint8_t* p = blk->bytes.data() + ref.offset;
+  lo = UINT32_MAX;
+  hi = 0;
+  for (int64_t k = 0; k < count; ++k) {
+    uint32_t v = 0;
+    std::memcpy(&v, p + k * isize, isize);  // little-endian
+    out[static_cast<size_t>(k)] = v;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
   }
 }
 
@@ -117,11 +142,7 @@ void GlFrontEnd::interleaved_arrays(const Call& c) {
   const int total = f->tex * 4 + col_bytes + f->norm * 4 + f->vert * 4;
   const int s = stride == 0 ? total : static_cast<int>(std::min<int64_t>(stride, 1 << 20));
   std::shared_ptr<const Block> block;
-  if (!ref.is_null()) {
-    auto it = blocks_.find(ref.id);
-    if (it == blocks_.end()) fail(c, fmt::format("pointer @{} names no data block defined before it", ref.id));
-    block = it->second;
-  }
+  if (!ref.is_null()) block = block_at(c, ref, 0, "pointer");
   uint32_t off = ref.offset;
   const auto set = [&](int slot, int size, GLenum type, int bytes) {
     ArrayPointer& p = *arrays_[slot];
@@ -202,33 +223,9 @@ void GlFrontEnd::draw_elements(const Call& c, GLenum mode, int64_t count, GLenum
     return gl_error(c, "GL_INVALID_ENUM", enum_text(type));
   if (count == 0) return;
   require_window(c);
-  if (ref.is_null()) fail(c, "index pointer is null");
-  auto it = blocks_.find(ref.id);
-  if (it == blocks_.end()) fail(c, fmt::format("index pointer @{} names no data block defined before it", ref.id));
-  const Block& blk = *it->second;
+  uint32_t lo, hi;
+  read_indices(c, count, type, ref, index_scratch_, lo, hi);
   const uint32_t isize = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
-  const uint64_t need = ref.offset + static_cast<uint64_t>(count) * isize;
-  if (need > blk.bytes.size())
-    fail(c, fmt::format("indices need {} bytes of data block {} (count {} at offset {}), the block has {}", need,
-                        ref.id, count, ref.offset, blk.bytes.size()));
-  index_scratch_.resize(static_cast<size_t>(count));
-  const uint8_t* p = blk.bytes.data() + ref.offset;
-  uint32_t lo = UINT32_MAX, hi = 0;
-  for (int64_t k = 0; k < count; ++k) {
-    uint32_t v;
-    if (isize == 1) {
-      v = p[k];
-    } else if (isize == 2) {
-      uint16_t s;
-      std::memcpy(&s, p + 2 * k, 2);
-      v = s;
-    } else {
-      std::memcpy(&v, p + 4 * k, 4);
-    }
-    index_scratch_[k] = v;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
   // glDrawRangeElements promises indices within [start, end]; a trace that
   // breaks the promise is still drawn (Mesa does), as the indices say.
   if (ranged && (lo < start || hi > end))

@@ -57,21 +57,11 @@ bool GlFrontEnd::compile(const Call& c) {
       const int64_t count = c[ranged ? 3 : 1].as_int();
       const GLenum type = c[ranged ? 4 : 2].as_enum();
       const trace::DataRef ref = c[ranged ? 5 : 3].ref;
-      if (!is_valid_mode(mode) || count <= 0) break;
-      auto it = blocks_.find(ref.id);
-      const uint32_t isize = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
-      if (ref.is_null() || it == blocks_.end() ||
-          ref.offset + static_cast<uint64_t>(count) * isize > it->second->bytes.size())
-        fail(c, "indices of a compiled glDrawElements are out of their data block");
-      std::vector<uint32_t> idx(static_cast<size_t>(count));
-      uint32_t hi = 0;
-      const uint8_t* p = it->second->bytes.data() + ref.offset;
-      for (int64_t k = 0; k < count; ++k) {
-        uint32_t v = 0;
-        std::memcpy(&v, p + k * isize, isize);  // little-endian
-        idx[k] = v;
-        hi = std::max(hi, v);
-      }
+      const bool index_type = type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_UNSIGNED_INT;
+      if (!is_valid_mode(mode) || count <= 0 || !index_type) break;  // GL's error comes when it runs
+      std::vector<uint32_t> idx;
+      uint32_t lo, hi;
+      read_indices(c, count, type, ref, idx, lo, hi);
       capture(mode, fetch_range(c, idx.data(), static_cast<uint32_t>(count), 0, hi));
       return compile_mode_ == GL_COMPILE;
     }
@@ -156,11 +146,7 @@ void GlFrontEnd::call_lists(const Call& c) {
     default: return gl_error(c, "GL_INVALID_ENUM", enum_text(type));
   }
   if (n == 0) return;
-  auto it = blocks_.find(ref.id);
-  if (ref.is_null() || it == blocks_.end()) fail(c, "glCallLists: list names point to no data block");
-  const auto block = it->second;
-  if (ref.offset + static_cast<uint64_t>(n) * size > block->bytes.size())
-    fail(c, fmt::format("glCallLists reads {} names of {} bytes past the end of data block {}", n, size, ref.id));
+  const auto block = block_at(c, ref, static_cast<uint64_t>(n) * size, "glCallLists list names");
   const uint8_t* p = block->bytes.data() + ref.offset;
   for (int64_t k = 0; k < n; ++k, p += size) {
     int64_t name;

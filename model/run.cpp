@@ -15,17 +15,9 @@ FunctionalPipeline::Options pipeline_options(Config& c) {
   FunctionalPipeline::Options o;
   o.fill = c.raster.fill_convention == "top_left" ? FillConvention::TopLeft : FillConvention::BottomLeft;
   o.guard_band = static_cast<float>(c.clip.guard_band);
-  o.algorithm = raster_algorithm_from_name(c.raster.algorithm);
-  o.aa.mode = c.raster.aa;
-  o.aa.samples = static_cast<int>(c.raster.samples);
+  o.raster = raster_options(c.raster);
+  o.aa = aa_options(c.raster);
   return o;
-}
-
-Image to_image(const ColorSurface& s) {
-  Image img(static_cast<uint32_t>(s.width), static_cast<uint32_t>(s.height));
-  for (int y = 0; y < s.height; ++y)
-    std::copy_n(s.data + static_cast<size_t>(y) * s.pitch, img.row_bytes(), img.pixel(0, static_cast<uint32_t>(y)));
-  return img;
 }
 
 // Thrown by the frame callback to stop reading once the last wanted frame
@@ -33,6 +25,13 @@ Image to_image(const ColorSurface& s) {
 struct StopAfterLastFrame {};
 
 }  // namespace
+
+Image image_of_rows(int width, int height, const uint8_t* rows, size_t pitch) {
+  Image img(static_cast<uint32_t>(width), static_cast<uint32_t>(height));
+  for (int y = 0; y < height; ++y)
+    std::copy_n(rows + static_cast<size_t>(y) * pitch, img.row_bytes(), img.pixel(0, static_cast<uint32_t>(y)));
+  return img;
+}
 
 RunResult run_functional(const RunOptions& opt, Config& config, Diagnostics& diag) {
   RunResult r;
@@ -55,7 +54,7 @@ RunResult run_functional(const RunOptions& opt, Config& config, Diagnostics& dia
     if (index >= opt.first_frame && index <= opt.last_frame) {
       if (opt.write_frames) {
         f.file = fmt::format("frames/frame_{:04}.png", index);
-        write_png(opt.out_dir + "/" + f.file, to_image(s));
+        write_png(opt.out_dir + "/" + f.file, image_of_rows(s.width, s.height, s.data, s.pitch));
       }
       r.frames.push_back(std::move(f));
     }
@@ -78,6 +77,7 @@ RunResult run_functional(const RunOptions& opt, Config& config, Diagnostics& dia
   r.width = fe.width();
   r.height = fe.height();
   r.total = stat_table(pipeline.stats());
+  for (const RasterCounter& k : pipeline.raster_engine().counters()) r.total[k.key] = {k.value, k.unit, k.description};
   r.front_end = fe.stats();
   return r;
 }

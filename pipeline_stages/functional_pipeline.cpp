@@ -22,8 +22,9 @@ void process_block(const SetupTriangle& t, int x, int y, CoverageMask mask, Dept
 
 FunctionalPipeline::FunctionalPipeline(const Options& options) : options_(options) {
   setup_.core().set_fill_convention(options.fill);
-  raster_.set_algorithm(options.algorithm);
+  raster_.configure(options.raster, options.fill);
   aa_.configure(options.aa);
+  setup_.core().set_conservative_bounds(aa_.active());
 }
 
 void FunctionalPipeline::resize(int width, int height) {
@@ -47,7 +48,9 @@ void FunctionalPipeline::bind_state(const std::shared_ptr<const RenderState>& s)
 
 void FunctionalPipeline::clear(const ClearCommand& c) {
   if (options_.geometry_only) return;
-  if (aa_.active()) aa_.clear(c);
+  // With antialiasing the AA buffers are the image (the resolve writes
+  // every pixel), as in the timed model.
+  if (aa_.active()) return aa_.clear(c);
   clear_surfaces(c, color_, depth_, cstats_);
 }
 
@@ -88,6 +91,7 @@ PipelineStats FunctionalPipeline::stats() const {
   s.depth = depth_test_.stats();
   s.rop = rop_.stats();
   s.clear = cstats_;
+  s.aa = aa_.stats();
   return s;
 }
 

@@ -42,11 +42,12 @@ struct PipelineStats {
   DepthStats depth;
   RopStats rop;
   ClearStats clear;
+  AaStats aa;  // only reported when an antialiasing mode is on
 };
 
 struct PipelineOptions {
   FillConvention fill = FillConvention::BottomLeft;
-  RasterAlgorithm algorithm = RasterAlgorithm::Tiled;
+  RasterOptions raster;  // traversal algorithm, line rule, small table (raster_engine.h)
   AaOptions aa;
   float guard_band = 1.0f;     // 1: clip x/y exactly at the viewport, as Mesa
   bool geometry_only = false;  // stop after setup: no rasterization (trace statistics)
@@ -78,6 +79,7 @@ class FunctionalPipeline : public PipelineSink {
   uint64_t frames() const { return frames_; }
   const ColorSurface& color() const { return color_; }
   const DepthSurface& depth() const { return depth_; }
+  const RasterEngine& raster_engine() const { return raster_; }
 
  private:
   void bind_state(const std::shared_ptr<const RenderState>& s);

@@ -40,6 +40,7 @@ StatTable stat_table(const PipelineStats& s) {
   add("clear.clears", s.clear.clears, "clears", "glClear commands");
   add("clear.color_pixels", s.clear.color_pixels, "pixels", "colour pixels cleared");
   add("clear.depth_pixels", s.clear.depth_pixels, "pixels", "depth pixels cleared");
+  if (s.aa.active) for_each_aa_stat(s.aa, add);
   return t;
 }
 

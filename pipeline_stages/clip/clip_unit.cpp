@@ -18,9 +18,7 @@ void ClipUnit::run() {
         height_ = w.height;
         bound_ = nullptr;
       }
-      const bool end = w.kind == WorkKind::End;
-      give(std::move(w));
-      if (end) return;
+      if (pass_on(std::move(w))) return;
       continue;
     }
     const DenormalsAreZero daz;

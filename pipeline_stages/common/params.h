@@ -9,6 +9,8 @@
 #include <initializer_list>
 #include <string>
 
+#include "aa/aa_params.h"
+
 namespace gfx {
 
 class ParamVisitor {
@@ -37,23 +39,74 @@ struct ClipParams {
   }
 };
 
-// The rasterizer.
+// The rasterizer: the traversal algorithm (all give the same coverage),
+// the line rule, the small-triangle table's shape, and the cost of each
+// algorithm's work. Costs assume the same 16 pixel lanes in every design
+// (one 4x4 block, 16 bounding-box pixels or 16 span pixels per cycle) and
+// one 4x4 block leaving the unit per cycles_per_block.
 struct RasterParams {
   static constexpr const char* kUnit = "raster";
   std::string fill_convention = "bottom_left";
   std::string algorithm = "tiled";
+  std::string line_algorithm = "gl";
   std::string aa = "none";
   int64_t samples = 1;
+  AaKeys aa_keys;  // the other antialiasing keys (aa/aa_params.h)
+  int64_t small_table_w = 8, small_table_h = 8, small_table_index_bits = 1;
+  std::string small_table_index = "edge";
   double cycles_per_tile = 1, cycles_per_block16 = 1, cycles_per_block = 1;
+  double ee_cycles_per_triangle = 1, ee_cycles_per_pixel = 0.0625;
+  double walk_cycles_per_triangle = 2, walk_cycles_per_span = 1, walk_cycles_per_span_pixel = 0.0625;
+  double table_cycles_per_lookup = 1, table_latency_cycles = 2, table_bytes_per_cycle = 16,
+         table_cycles_per_fixup = 1;
+  double dda_cycles_per_line = 1, dda_cycles_per_pixel = 1;
   void visit(ParamVisitor& v) {
     v.field("fill_convention", fill_convention, {"bottom_left", "top_left"},
             "horizontal edge that owns samples exactly on it, in GL's y-up terms (bottom_left: llvmpipe)");
-    v.field("algorithm", algorithm, {"tiled"}, "triangle traversal: tiled (64/16/4 descent with trivial accept and reject)");
-    v.field("aa", aa, {"none"}, "antialiasing mode");
-    v.field("samples", samples, 1, 1024, "samples", "samples per pixel of the antialiasing mode");
-    v.field("cycles_per_tile", cycles_per_tile, 0, 1e6, "cycles", "testing a 64x64 tile against the edges");
-    v.field("cycles_per_block16", cycles_per_block16, 0, 1e6, "cycles", "testing a 16x16 block");
-    v.field("cycles_per_block", cycles_per_block, 0, 1e6, "cycles", "emitting a 4x4 block with its coverage");
+    v.field("algorithm", algorithm, {"tiled", "edge_equation", "edge_walk", "small_table"},
+            "triangle traversal, same coverage for all: tiled (64/16/4 descent with trivial accept and reject), "
+            "edge_equation (bounding-box scan), edge_walk (scanline spans), small_table (precomputed masks, "
+            "tiled for triangles that do not fit)");
+    v.field("line_algorithm", line_algorithm, {"gl", "dda"},
+            "lines: gl (llvmpipe's parallelogram through the triangle traversal) or dda (midpoint, one pixel "
+            "per column of an x-major line; may differ from gl at ties)");
+    v.field("aa", aa, {"none", "ssaa", "msaa", "line", "analytic"},
+            "antialiasing: none, ssaa (supersampling), msaa (multisampling), line (line samples, Jones & Perry), "
+            "analytic (exact box-filtered coverage, the reference; functional only)");
+    v.field("samples", samples, 1, 1024, "samples",
+            "samples per pixel: ssaa 4|16|64|256 (N x N), msaa 2|4|8|16; 1 for none, line and analytic");
+    aa_keys.visit(v);
+    v.field("small_table_w", small_table_w, 1, 8, "pixels", "small_table: width of the box a table triangle fits in");
+    v.field("small_table_h", small_table_h, 1, 8, "pixels", "small_table: height of that box");
+    v.field("small_table_index", small_table_index, {"edge", "triangle"},
+            "small_table layout: edge (one entry per pair of vertex cells, three reads per triangle) or triangle "
+            "(one entry per triple of cells, one read)");
+    v.field("small_table_index_bits", small_table_index_bits, 0, 2, "bits",
+            "small_table: sub-pixel bits of the vertex grid the index uses (0: whole-pixel cells); pixels the "
+            "cells leave uncertain are corrected with the edge functions");
+    v.field("cycles_per_tile", cycles_per_tile, 0, 1e6, "cycles", "tiled: testing a 64x64 tile against the edges");
+    v.field("cycles_per_block16", cycles_per_block16, 0, 1e6, "cycles", "tiled: testing a 16x16 block");
+    v.field("cycles_per_block", cycles_per_block, 0, 1e6, "cycles",
+            "every algorithm: emitting a 4x4 block with its coverage (tiled: includes its test)");
+    v.field("ee_cycles_per_triangle", ee_cycles_per_triangle, 0, 1e6, "cycles",
+            "edge_equation: bounding box and edge values at its corner");
+    v.field("ee_cycles_per_pixel", ee_cycles_per_pixel, 0, 1e6, "cycles/pixel",
+            "edge_equation: testing one bounding-box pixel (1/16: 16 evaluators)");
+    v.field("walk_cycles_per_triangle", walk_cycles_per_triangle, 0, 1e6, "cycles",
+            "edge_walk: ordering the edges and setting up their x steppers");
+    v.field("walk_cycles_per_span", walk_cycles_per_span, 0, 1e6, "cycles",
+            "edge_walk: stepping to the next scanline and computing its span ends (empty rows too)");
+    v.field("walk_cycles_per_span_pixel", walk_cycles_per_span_pixel, 0, 1e6, "cycles/pixel",
+            "edge_walk: filling one span pixel (1/16: 16 pixels per cycle)");
+    v.field("table_cycles_per_lookup", table_cycles_per_lookup, 0, 1e6, "cycles",
+            "small_table: fit test and index arithmetic of one triangle");
+    v.field("table_latency_cycles", table_latency_cycles, 0, 1e6, "cycles",
+            "small_table: table read latency not hidden, per lookup (on-chip SRAM; raise for an off-chip table)");
+    v.field("table_bytes_per_cycle", table_bytes_per_cycle, 1, 1e6, "B/cycle", "small_table: table read port width");
+    v.field("table_cycles_per_fixup", table_cycles_per_fixup, 0, 1e6, "cycles",
+            "small_table: evaluating the edges on a 4x4 block the table leaves uncertain");
+    v.field("dda_cycles_per_line", dda_cycles_per_line, 0, 1e6, "cycles", "dda: set-up of one line (slope, first pixel)");
+    v.field("dda_cycles_per_pixel", dda_cycles_per_pixel, 0, 1e6, "cycles/pixel", "dda: one step of the midpoint loop");
   }
 };
 

@@ -41,6 +41,12 @@ class PipelineUnit : public TimedUnit {
     out_->put(*this, std::move(w));
     sync_if_needed();
   }
+  // Passes an item on; true when it was the End of the stream.
+  bool pass_on(Work w) {
+    const bool end = w.kind == WorkKind::End;
+    give(std::move(w));
+    return end;
+  }
   // `first` and the block batches already waiting behind it, up to
   // `max_blocks` blocks: what a unit that reads ahead has in its queue.
   std::vector<Work> gather_blocks(Work first, size_t max_blocks) {

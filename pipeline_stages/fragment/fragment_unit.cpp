@@ -22,9 +22,7 @@ void FragmentUnit::run() {
       }
       work(static_cast<double>(fragments) / p_.fragments_per_cycle);
     }
-    const bool end = w.kind == WorkKind::End;
-    give(std::move(w));
-    if (end) return;
+    if (pass_on(std::move(w))) return;
   }
 }
 

@@ -2,19 +2,38 @@
 
 namespace gfx {
 
+double raster_cycles(const RasterParams& p, const RasterWork& w) {
+  const auto d = [](uint64_t v) { return static_cast<double>(v); };
+  const RasterStats& t = w.tiled;
+  double c = d(t.tiles64) * p.cycles_per_tile + d(t.blocks16) * p.cycles_per_block16 + d(t.blocks4) * p.cycles_per_block;
+  const EdgeEquationStats& ee = w.edge_equation;
+  c += d(ee.triangles) * p.ee_cycles_per_triangle + d(ee.pixels_tested) * p.ee_cycles_per_pixel +
+       d(ee.out.blocks) * p.cycles_per_block;
+  const EdgeWalkStats& wk = w.edge_walk;
+  c += d(wk.triangles) * p.walk_cycles_per_triangle + d(wk.rows) * p.walk_cycles_per_span +
+       d(wk.span_pixels) * p.walk_cycles_per_span_pixel + d(wk.out.blocks) * p.cycles_per_block;
+  const SmallTableStats& st = w.small_table;
+  c += d(st.lookups) * (p.table_cycles_per_lookup + p.table_latency_cycles) +
+       d(st.bytes_read) / p.table_bytes_per_cycle + d(st.fixup_blocks) * p.table_cycles_per_fixup +
+       d(st.out.blocks) * p.cycles_per_block;
+  const DdaStats& dda = w.dda;
+  c += d(dda.lines) * p.dda_cycles_per_line + d(dda.pixels) * p.dda_cycles_per_pixel +
+       d(dda.out.blocks) * p.cycles_per_block;
+  return c;
+}
+
 RasterUnit::RasterUnit(sc_core::sc_module_name name, const Clock& clock, sc_time quantum, const RasterParams& p,
-                       const Grain& g, RasterAlgorithm algorithm)
+                       const Grain& g)
     : PipelineUnit(name, clock, quantum), p_(p), grain_(g) {
-  core_.set_algorithm(algorithm);
+  core_.configure(raster_options(p), fill_convention_from_name(p.fill_convention));
   SC_THREAD(run);
 }
 
 void RasterUnit::charge() {
-  const RasterStats& s = core_.stats();
-  work(static_cast<double>(s.tiles64 - charged_.tiles64) * p_.cycles_per_tile +
-       static_cast<double>(s.blocks16 - charged_.blocks16) * p_.cycles_per_block16 +
-       static_cast<double>(s.blocks4 - charged_.blocks4) * p_.cycles_per_block);
-  charged_ = s;
+  // The cost is monotone in the counters, so the difference is never negative.
+  const double now = raster_cycles(p_, core_.work());
+  work(now - charged_);
+  charged_ = now;
 }
 
 void RasterUnit::run() {

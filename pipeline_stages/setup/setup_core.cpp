@@ -98,11 +98,13 @@ bool SetupCore::setup(const WindowVertex& w0, const WindowVertex& w1, const Wind
   }
   const int64_t min_x = std::min({w0.fx, w1.fx, w2.fx}), max_x = std::max({w0.fx, w1.fx, w2.fx});
   const int64_t min_y = std::min({w0.fy, w1.fy, w2.fy}), max_y = std::max({w0.fy, w1.fy, w2.fy});
+  // Conservative: pixel squares reach half a pixel (128) beyond their centre.
+  const int64_t grow = conservative_ ? kFixedOne / 2 : 0;
   PixelRect b;
-  b.x0 = static_cast<int>(std::max<int64_t>(ceil_fixed(min_x), draw_rect_.x0));
-  b.y0 = static_cast<int>(std::max<int64_t>(ceil_fixed(min_y), draw_rect_.y0));
-  b.x1 = static_cast<int>(std::min<int64_t>(floor_fixed(max_x) + 1, draw_rect_.x1));
-  b.y1 = static_cast<int>(std::min<int64_t>(floor_fixed(max_y) + 1, draw_rect_.y1));
+  b.x0 = static_cast<int>(std::max<int64_t>(ceil_fixed(min_x - grow), draw_rect_.x0));
+  b.y0 = static_cast<int>(std::max<int64_t>(ceil_fixed(min_y - grow), draw_rect_.y0));
+  b.x1 = static_cast<int>(std::min<int64_t>(floor_fixed(max_x + grow) + 1, draw_rect_.x1));
+  b.y1 = static_cast<int>(std::min<int64_t>(floor_fixed(max_y + grow) + 1, draw_rect_.y1));
   if (b.empty()) {
     ++stats_.empty_bounds;
     return false;
@@ -221,11 +223,12 @@ bool SetupCore::setup_line(const WindowVertex& v1, const WindowVertex& v2, float
   }
   const int64_t min_x = std::min({qx[0], qx[1], qx[2], qx[3]}), max_x = std::max({qx[0], qx[1], qx[2], qx[3]});
   const int64_t min_y = std::min({qy[0], qy[1], qy[2], qy[3]}), max_y = std::max({qy[0], qy[1], qy[2], qy[3]});
+  const int64_t margin = conservative_ ? kFixedOne : 0;  // a pixel each side covers every touched square
   PixelRect b;
-  b.x0 = static_cast<int>(std::max<int64_t>((min_x + 255) >> 8, rect.x0));
-  b.x1 = static_cast<int>(std::min<int64_t>((max_x + 255) >> 8, rect.x1));
-  b.y0 = static_cast<int>(std::max<int64_t>((min_y + 256) >> 8, rect.y0));
-  b.y1 = static_cast<int>(std::min<int64_t>((max_y + 256) >> 8, rect.y1));
+  b.x0 = static_cast<int>(std::max<int64_t>((min_x + 255 - margin) >> 8, rect.x0));
+  b.x1 = static_cast<int>(std::min<int64_t>((max_x + 255 + margin) >> 8, rect.x1));
+  b.y0 = static_cast<int>(std::max<int64_t>((min_y + 256 - margin) >> 8, rect.y0));
+  b.y1 = static_cast<int>(std::min<int64_t>((max_y + 256 + margin) >> 8, rect.y1));
   if (b.empty()) {
     return false;
   }

@@ -93,6 +93,10 @@ class SetupCore {
  public:
   void set_fill_convention(FillConvention f) { fill_ = f; }
   FillConvention fill_convention() const { return fill_; }
+  // Antialiasing (aa/): bounds that hold every pixel whose square the
+  // primitive touches, not only the pixels whose centre it may cover, so
+  // that a primitive between pixel centres reaches the sample buffers.
+  void set_conservative_bounds(bool on) { conservative_ = on; }
   // The rectangle fragments may land in: viewport, scissor and surface.
   void set_state(const RenderState& s, const PixelRect& draw_rect);
 
@@ -114,6 +118,7 @@ class SetupCore {
   const RenderState* state_ = nullptr;
   PixelRect draw_rect_;
   FillConvention fill_ = FillConvention::BottomLeft;
+  bool conservative_ = false;
   SetupStats stats_;
 };
 

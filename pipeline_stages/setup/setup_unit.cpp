@@ -20,9 +20,7 @@ void SetupUnit::run() {
         height_ = w.height;
         bound_ = nullptr;
       }
-      const bool end = w.kind == WorkKind::End;
-      give(std::move(w));
-      if (end) return;
+      if (pass_on(std::move(w))) return;
       continue;
     }
     if (w.state.get() != bound_) {

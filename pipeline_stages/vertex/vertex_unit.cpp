@@ -17,9 +17,7 @@ void VertexUnit::run() {
   while (true) {
     Work w = take();
     if (w.kind != WorkKind::Draw) {
-      const bool end = w.kind == WorkKind::End;
-      give(std::move(w));
-      if (end) return;
+      if (pass_on(std::move(w))) return;
       continue;
     }
     draw(w);

@@ -103,7 +103,10 @@ void ReferenceRenderer::new_list(const Call& c) {
 
 void ReferenceRenderer::end_list() {
   glEndList();
-  if (!compiling_list_ || get_integer(GL_LIST_INDEX) != 0) return;
+  // Mesa ends the list even between an executed glBegin and glEnd (where
+  // the query is refused), unlike the other list calls.
+  const GLint index = get_integer(GL_LIST_INDEX);
+  if (!compiling_list_ || (index != 0 && index != kUnset)) return;
   list_graph_.define(compiling_name_, std::move(compiling_body_));
   compiling_body_ = {};
   compiling_list_ = list_calls_any_ = list_calls_missing_ = list_had_begin_ = false;

@@ -397,6 +397,18 @@ TEST(ReferenceRenderer, RunawayListsAndHugeCallsAreRefused) {
   r.execute(make_call(CallId::glEnd));
   r.execute(make_call(CallId::glDeleteLists, {2, 1}));
   EXPECT_NO_THROW(r.execute(make_call(CallId::glCallList, {2})));
+  // glEndList between an executed glBegin and glEnd still ends the list in
+  // Mesa: list 3 calls itself twice from then on. (It exists, empty, first:
+  // a list with a glBegin calling a missing list is refused, see above.)
+  r.execute(make_call(CallId::glNewList, {3, GL_COMPILE}));
+  r.execute(make_call(CallId::glEndList));
+  r.execute(make_call(CallId::glNewList, {3, GL_COMPILE_AND_EXECUTE}));
+  r.execute(make_call(CallId::glCallList, {3}));
+  r.execute(make_call(CallId::glCallList, {3}));
+  r.execute(make_call(CallId::glBegin, {GL_TRIANGLES}));
+  r.execute(make_call(CallId::glEndList));
+  r.execute(make_call(CallId::glEnd));
+  expect_trace_error(r, make_call(CallId::glCallList, {3}), "list executions");
   expect_trace_error(r, make_call(CallId::glGenLists, {70000}), "glGenLists 70000");
   EXPECT_NO_THROW(r.execute(make_call(CallId::glGenLists, {256})));
   expect_trace_error(r, make_call(CallId::glDeleteLists, {1, 1 << 30}), "glDeleteLists");
