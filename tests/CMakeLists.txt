@@ -36,7 +36,7 @@ function(gfx_systemc_test name)
 endfunction()
 
 # One folder per area; each adds its own tests.
-set(GFX_TEST_AREAS trace gen reference pipeline model cli golden apitrace recorded timed tools)
+set(GFX_TEST_AREAS trace gen reference pipeline model cli golden apitrace recorded timed tools aa raster_alg)
 if(GFXSIM_BUILD_BENCH)
   list(APPEND GFX_TEST_AREAS bench)
 endif()

@@ -39,7 +39,9 @@ void RasterUnit::charge() {
 void RasterUnit::run() {
   while (true) {
     Work w = take();
-    if (w.kind != WorkKind::Setups) {
+    // With antialiasing on, the AA unit tests coverage per sample itself
+    // (aa/aa_unit.h): the set-up primitives pass through unrasterized.
+    if (w.kind != WorkKind::Setups || p_.aa != "none") {
       const bool end = w.kind == WorkKind::End;
       give(std::move(w));
       if (end) return;
