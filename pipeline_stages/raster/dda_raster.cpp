@@ -10,9 +10,11 @@ __int128 floor_div128(__int128 n, __int128 d) {  // d > 0
 __int128 ceil_div128(__int128 n, __int128 d) { return -floor_div128(-n, d); }
 
 // The constant of edge e without the fill bias: setup subtracts one where
-// the edge does not own the samples exactly on it (lp_setup_tri.c's rule).
+// the edge does not own the samples exactly on it (make_edge in
+// setup_core.cpp: a horizontal edge, a = 0, with b = x_from - x_to, is owned
+// under bottom_left when it runs towards larger x, b < 0).
 __int128 raw_c(const EdgeFunction& e, FillConvention fill) {
-  const bool owned = e.a > 0 || (e.a == 0 && (fill == FillConvention::BottomLeft ? e.b > 0 : e.b < 0));
+  const bool owned = e.a > 0 || (e.a == 0 && (fill == FillConvention::BottomLeft ? e.b < 0 : e.b > 0));
   return static_cast<__int128>(e.c) + (owned ? 0 : 1);
 }
 

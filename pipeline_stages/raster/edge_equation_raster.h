@@ -43,19 +43,24 @@ void EdgeEquationRaster::rasterize(const SetupTriangle& t, EmitBlock& emit) {
     band_.begin(r.x0, r.x1, band);
     for (int y = std::max(band, r.y0); y < std::min(band + 4, r.y1); ++y) {
       int64_t v0 = e0.at(r.x0, y), v1 = e1.at(r.x0, y), v2 = e2.at(r.x0, y);
-      int run = -1;  // first pixel of the current covered run
+      // First pixel of the current covered run; pixel x may be negative
+      // (draw rectangles at negative offsets), so "no run" is a flag.
+      int run = 0;
+      bool in_run = false;
       for (int x = r.x0; x < r.x1; ++x) {
         const bool in = (v0 | v1 | v2) >= 0;  // all three non-negative
-        if (in && run < 0) run = x;
-        if (!in && run >= 0) {
+        if (in && !in_run) {
+          run = x;
+          in_run = true;
+        } else if (!in && in_run) {
           band_.span(y, run, x);
-          run = -1;
+          in_run = false;
         }
         v0 += dx0;
         v1 += dx1;
         v2 += dx2;
       }
-      if (run >= 0) band_.span(y, run, r.x1);
+      if (in_run) band_.span(y, run, r.x1);
     }
     band_.flush(emit, stats_.out);
   }

@@ -92,6 +92,9 @@ std::vector<RasterCounter> RasterEngine::counters() const {
       const bool tri = options_.table.per_triangle;
       add("table_lookups", s.lookups, "triangles", "small_table: triangles that fit the box (table hits)");
       add("table_fallbacks", s.fallbacks, "triangles", "small_table: triangles too big for the box, walked tiled");
+      const uint64_t tried = s.lookups + s.fallbacks;
+      add("table_hit_ppm", tried ? s.lookups * 1000000 / tried : 0, "ppm",
+          "small_table: hit rate, table hits per million triangles rasterized (rounded down)");
       add("table_exact", s.exact, "triangles", "small_table: hits the table resolved without fix-up");
       add("table_reads", s.reads, "entries", "small_table: table entries read");
       add("table_bytes_read", s.bytes_read, "B", "small_table: bytes read from the table");
