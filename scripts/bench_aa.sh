@@ -35,6 +35,7 @@ ALL_MODES=(
   "ssaa4_rot|aa=ssaa samples=4 aa_pattern=rotated"
   "ssaa16_rot|aa=ssaa samples=16 aa_pattern=rotated"
   "ssaa64_rot|aa=ssaa samples=64 aa_pattern=rotated"
+  "ssaa256_rot|aa=ssaa samples=256 aa_pattern=rotated"
   "ssaa16_tent|aa=ssaa samples=16 aa_filter=tent"
   "ssaa16_mitchell|aa=ssaa samples=16 aa_filter=mitchell"
   "msaa2|aa=msaa samples=2"
@@ -59,7 +60,7 @@ sets_of() {  # "k=v k=v" -> --set raster.k=v ...
   echo "${s[@]}"
 }
 
-now_ms() { date +%s%N | awk '{ printf "%d", $1 / 1000000 }'; }
+now_ms() { echo $(( $(date +%s%N) / 1000000 )); }
 
 make_trace() {  # scene -> trace path
   local scene=$1 t
@@ -104,7 +105,7 @@ for scene in $SCENES; do
     for ((i = 0; i < RUNS; i++)); do
       rm -rf "$dir"
       t0=$(now_ms)
-      "$GFXSIM" run "$trace" --out "$dir" -q "${set_args[@]}"
+      "$GFXSIM" run "$trace" --out "$dir" -q --set sim.mode=functional "${set_args[@]}"
       times+=($(($(now_ms) - t0)))
     done
     median=$(printf '%s\n' "${times[@]}" | sort -n | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }')
