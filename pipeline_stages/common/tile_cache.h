@@ -101,10 +101,13 @@ inline MemAccess TileCache::tile_access(int64_t tile, uint64_t base, uint64_t pi
 // The bus traffic of a window of 4x4 blocks through `cache`: the tiles they
 // miss are read (when `read_on_miss`) as one blocking request, the dirty
 // tiles they evict written back as one posted write. `tile(t)` gives the
-// memory rectangle of tile t.
+// memory rectangle of tile t. Double-buffered: the reads go out as the
+// previous window's work started (`issue_after`, updated here), but not
+// before the window's blocks `arrived`, so memory latency hides behind work.
 template <class Tile>
 void window_traffic(TileCache& cache, const std::vector<const FragmentBlock*>& blocks, bool write,
-                    bool read_on_miss, Tile&& tile, BusPort& bus, int master, TimedUnit& unit) {
+                    bool read_on_miss, Tile&& tile, BusPort& bus, int master, TimedUnit& unit,
+                    sc_time& issue_after, const sc_time& arrived) {
   std::vector<MemAccess> reads, writes;
   for (const FragmentBlock* b : blocks) {
     const TileCache::Access a = cache.access(b->x, b->y, write);
@@ -113,7 +116,11 @@ void window_traffic(TileCache& cache, const std::vector<const FragmentBlock*>& b
     if (read_on_miss) reads.push_back(tile(cache.tile_of(b->x, b->y)));
   }
   if (!writes.empty()) unit.stall_until(bus.write(master, writes, unit.local_time()));
-  if (!reads.empty()) unit.stall_until(bus.read(master, reads, unit.local_time()));
+  if (!reads.empty()) {
+    const sc_time issue = std::max({issue_after, arrived, sc_core::sc_time_stamp()});
+    unit.stall_until(bus.read(master, reads, issue));
+  }
+  issue_after = unit.local_time();
 }
 
 }  // namespace gfx

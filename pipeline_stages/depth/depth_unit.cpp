@@ -34,13 +34,14 @@ void DepthUnit::blocks(std::vector<Work>& group) {
   const DepthSurface z = fb_.depth();
   const auto tile = [&](int64_t t) { return cache_.tile_access(t, fb_.depth_addr, fb_.pitch, 4, fb_.width, fb_.height); };
   const size_t window = static_cast<size_t>(p_.prefetch_blocks);
+  const sc_time arrived = local_time();
   // Blocks in order across the group, `window` at a time: their misses as
   // one request, then the tests.
   std::vector<BlockWork*> pending;
   std::vector<const FragmentBlock*> blocks;
   std::vector<const std::vector<SetupTriangle>*> setups;
   const auto run_window = [&] {
-    window_traffic(cache_, blocks, state.depth.write_mask, true, tile, bus_, master_, *this);
+    window_traffic(cache_, blocks, state.depth.write_mask, true, tile, bus_, master_, *this, prefetch_issue_, arrived);
     work(p_.cycles_per_block * static_cast<double>(pending.size()));
     for (size_t k = 0; k < pending.size(); ++k) {
       fragment_.compute_depth((*setups[k])[pending[k]->primitive], pending[k]->block);

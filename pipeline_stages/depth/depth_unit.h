@@ -46,6 +46,7 @@ class DepthUnit : public PipelineUnit {
   DepthCore core_;
   FragmentCore fragment_;  // depth interpolation only
   TileCache cache_;
+  sc_time prefetch_issue_;  // when the next window's reads may go out (window_traffic)
   ClearStats clear_stats_;
 };
 

@@ -33,8 +33,9 @@ void RopUnit::blocks(const std::vector<Work>& group) {
   const auto tile = [&](int64_t t) { return cache_.tile_access(t, fb_.back_addr(), fb_.pitch, 4, fb_.width, fb_.height); };
   std::vector<const FragmentBlock*> pending;
   const size_t window = static_cast<size_t>(p_.prefetch_blocks);
+  const sc_time arrived = local_time();
   const auto run_window = [&] {
-    window_traffic(cache_, pending, true, reads_dst, tile, bus_, master_, *this);
+    window_traffic(cache_, pending, true, reads_dst, tile, bus_, master_, *this, prefetch_issue_, arrived);
     work(cycles * static_cast<double>(pending.size()));
     for (const FragmentBlock* b : pending) core_.write(*b, color);
     pending.clear();

@@ -54,6 +54,7 @@ class RopUnit : public PipelineUnit {
   const FrameLayout& fb_;
   RopCore core_;
   TileCache cache_;
+  sc_time prefetch_issue_;  // when the next window's reads may go out (window_traffic)
   ClearStats clear_stats_;
   uint64_t clear_commands_ = 0;
   const RenderState* bound_ = nullptr;

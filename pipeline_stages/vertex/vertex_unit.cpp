@@ -42,9 +42,14 @@ void VertexUnit::fetch_batch(const DrawWork& d, uint32_t from, uint32_t to) {
       cache_fill_ = std::min(cache_fill_ + 1, cache_tags_.size());
     }
   }
+  // Double-buffered fetch: this batch's reads went out when the previous
+  // batch's shading started (or at the draw's start), so their latency hides
+  // behind that work; the unit stalls only for what is left of it.
+  const sc_time issue = std::max(fetch_issue_, sc_core::sc_time_stamp());
+  sc_time ready = issue;
   if (c.indices) {
     const MemAccess ia{d.index_addr + static_cast<uint64_t>(from) * c.index_bytes, (to - from) * c.index_bytes, 1, 0};
-    stall_until(bus_.read(master_, ia, local_time()));
+    ready = std::max(ready, bus_.read(master_, ia, issue));
   }
   if (misses > 0) {
     // The missing vertices' bytes, one read per stream, from the first one.
@@ -52,9 +57,11 @@ void VertexUnit::fetch_batch(const DrawWork& d, uint32_t from, uint32_t to) {
     for (const DrawWork::Stream& s : d.streams) {
       const MemAccess a{s.addr + static_cast<uint64_t>(first_index) * s.stride, misses * s.element_bytes, 1, 0};
       ustats_.fetched_bytes += a.bytes();
-      stall_until(bus_.read(master_, a, local_time()));
+      ready = std::max(ready, bus_.read(master_, a, issue));
     }
   }
+  stall_until(ready);
+  fetch_issue_ = local_time();
   work(misses * (p_.cycles_per_vertex + p_.cycles_per_light * stage_.active_lights()));
 }
 
@@ -66,6 +73,7 @@ void VertexUnit::draw(const Work& w) {
   stage_.shade(d.cmd);
   cache_tags_.assign(static_cast<size_t>(p_.cache_entries), 0);
   cache_next_ = cache_fill_ = 0;
+  fetch_issue_ = local_time();
   const uint32_t batch = static_cast<uint32_t>(p_.batch_vertices);
   const size_t per_item = grain_.primitives_per_item();
   uint32_t fetched_to = 0;

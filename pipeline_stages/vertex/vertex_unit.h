@@ -9,7 +9,8 @@
 // lights * cycles_per_light. Fetches are issued per batch of
 // `vertex.batch_vertices` positions, as one read of the batch's missing
 // vertices' bytes (the same at both fidelities: it is the hardware's fetch
-// grain, not the model's).
+// grain, not the model's), double-buffered: a batch's reads go out as the
+// previous batch's shading starts.
 #pragma once
 
 #include <deque>
@@ -55,6 +56,7 @@ class VertexUnit : public PipelineUnit {
   // Post-transform cache tags, FIFO replacement: a ring of indices.
   std::vector<uint32_t> cache_tags_;
   size_t cache_next_ = 0, cache_fill_ = 0;
+  sc_time fetch_issue_;  // when the next batch's reads go out (the current batch's shading start)
   VertexUnitStats ustats_;
 };
 
