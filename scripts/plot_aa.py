@@ -4,6 +4,11 @@
   plot_aa.py CSV [DIR]           error-against-cost plots, DIR/aa_SCENE.png
                                  (default DIR: docs)
   plot_aa.py --table CSV         the CSV as an aligned text table
+  plot_aa.py --radial-regions SCENE_DIR [MODE...]
+                                 RMSE against analytic by region of the
+                                 radial scene (centre, spokes near the axes,
+                                 diagonal spokes), from bench_aa.sh's frames
+                                 (SCENE_DIR: OUT/radial)
   plot_aa.py --timed-figures REPORT_JSON
                                  "render cycles,bus bytes,colour+depth bytes"
                                  of one timed run (what bench_aa.sh records)
@@ -87,7 +92,30 @@ def plots(path, out_dir):
         print(target)
 
 
+def radial_regions(scene_dir, modes):
+    import numpy as np
+    from PIL import Image
+
+    def load(m):
+        path = os.path.join(scene_dir, m, "frames", "frame_0000.png")
+        return np.asarray(Image.open(path).convert("RGB"), dtype=np.float64)
+
+    ref = load("analytic")
+    h, w, _ = ref.shape
+    y, x = np.mgrid[0:h, 0:w]
+    dx, dy = x + 0.5 - w / 2, y + 0.5 - h / 2
+    r, a = np.hypot(dx, dy), np.degrees(np.arctan2(dy, dx)) % 90
+    regions = [("centre r<40px", r < 40), ("spokes within 15 deg of an axis", (r >= 40) & ((a < 15) | (a > 75))),
+               ("spokes 30-60 deg (diagonal)", (r >= 40) & (a > 30) & (a < 60)), ("whole frame", r >= 0)]
+    print("mode".ljust(12) + "".join(name.rjust(34) for name, _ in regions))
+    for m in modes:
+        e = ((load(m) - ref) ** 2).mean(axis=2)
+        print(m.ljust(12) + "".join(f"{math.sqrt(e[sel].mean()):34.2f}" for _, sel in regions))
+
+
 def main(argv):
+    if len(argv) >= 3 and argv[1] == "--radial-regions":
+        return radial_regions(argv[2], argv[3:] or ["ssaa16", "msaa16", "line"])
     if len(argv) == 3 and argv[1] == "--timed-figures":
         return timed_figures(argv[2])
     if len(argv) == 3 and argv[1] == "--table":

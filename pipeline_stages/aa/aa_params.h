@@ -1,7 +1,7 @@
 // The antialiasing keys of the raster unit beyond raster.aa and
 // raster.samples (filters, patterns, line-sample choices and the AA unit's
 // costs), kept apart so RasterParams only embeds them. See aa_unit.h for
-// what each cost means and docs/antialiasing.md for the modes.
+// what each cost means and docs/AA.md for the modes.
 #pragma once
 
 #include <cstdint>
