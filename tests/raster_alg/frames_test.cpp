@@ -232,3 +232,26 @@ TEST_F(Frames, ReportHoldsTheTableCounters) {
 }
 
 }  // namespace
+
+namespace {
+
+// A bad raster.* value is refused with exit status 2 and a message that
+// names the key and what was expected.
+TEST(RasterConfig, BadValuesAreRefused) {
+  const fs::path trace = fs::path(GFXSIM_SOURCE_DIR) / "traces/recorded/demo.trace";
+  const std::pair<const char*, const char*> cases[] = {
+      {"raster.algorithm=scanline", "expected one of tiled edge_equation edge_walk small_table"},
+      {"raster.line_algorithm=bresenham", "expected one of gl dda"},
+      {"raster.small_table_w=9", "1..8"},
+      {"raster.small_table_h=0", "1..8"},
+      {"raster.small_table_index_bits=3", "0..2"},
+      {"raster.small_table_index=vertex", "expected one of edge triangle"}};
+  for (const auto& [set, expected] : cases) {
+    const Result r = gfxsim("run " + trace.string() + " --out /nonexistent/never -q --set " + set);
+    EXPECT_EQ(r.status, 2) << set << ":\n" << r.output;
+    EXPECT_NE(r.output.find(std::string(set).substr(0, std::string(set).find('='))), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << set << ":\n" << r.output;
+  }
+}
+
+}  // namespace
