@@ -7,7 +7,7 @@
 # wall and CPU time of the run (median of N). Prints each scene's
 # screen-space triangle-size histogram (`gfxsim trace info`), then an
 # aligned table; writes OUT/raster_bench.csv, OUT/raster_bench.txt (all
-# that is printed) and keeps every report in OUT/runs.
+# that is printed) and keeps each pair's last report in OUT/runs.
 #
 # Usage: scripts/bench_raster.sh [-n N] [-b BUILD_DIR] [-o OUT] [-f FRAMES]
 #   -n N       runs per scene and algorithm, the median wall time (default 3)
@@ -18,7 +18,7 @@
 #   ALGORITHMS (subset of "tiled edge_equation edge_walk small_table"),
 #   EXTRA (more --set options for every run, e.g. table shape or costs).
 # Wall times are of a machine shared with other jobs: compare them within
-# one run of this script; the cycles are the model's and are exact.
+# one run of this script; the cycles are the model's and deterministic.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RUNS=3 BUILD_DIR=build OUT="" FRAMES=2
@@ -28,7 +28,7 @@ while getopts "n:b:o:f:h" opt; do
     b) BUILD_DIR=$OPTARG ;;
     o) OUT=$OPTARG ;;
     f) FRAMES=$OPTARG ;;
-    h) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    h) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "bench_raster: see -h" >&2; exit 2 ;;
   esac
 done
