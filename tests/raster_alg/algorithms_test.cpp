@@ -122,6 +122,31 @@ TEST_P(EveryAlgorithm, ClippedToTheDrawRectangle) {
   EXPECT_GT(n, 20);
 }
 
+// At the guard band's edge (|window x|, |y| up to 2^21 pixels, setup_core.h)
+// the edge values reach 2^61: the steppers of edge_equation and edge_walk
+// must not overflow, and the coverage inside a small draw rectangle is
+// still the brute force's.
+TEST_P(EveryAlgorithm, VerticesAtTheGuardBand) {
+  const int64_t far = (int64_t{1} << 21) * 256 - 1;
+  PrimitiveSetup setup({-40, -30, 50, 60});
+  RasterEngine e = engine(GetParam());
+  const WindowVertex corners[] = {fixed_vertex(-far, -far), fixed_vertex(far, -far), fixed_vertex(far, far),
+                                  fixed_vertex(-far, far), fixed_vertex(0, -far), fixed_vertex(far, 3 * 256 + 17)};
+  int n = 0;
+  for (const auto& a : corners)
+    for (const auto& b : corners)
+      for (const auto& c : corners) {
+        SetupTriangle t;
+        if (!setup.triangle(a, b, c, t)) continue;
+        ++n;
+        const Emitted out = emitted(e, t);
+        EXPECT_TRUE(out.clean());
+        EXPECT_EQ(out.pixels, brute_force(t)) << "(" << a.fx << "," << a.fy << ") (" << b.fx << "," << b.fy << ") ("
+                                              << c.fx << "," << c.fy << ")";
+      }
+  EXPECT_GT(n, 50);
+}
+
 INSTANTIATE_TEST_SUITE_P(Raster, EveryAlgorithm, ::testing::ValuesIn(kTriangleAlgorithms),
                          [](const auto& info) { return name(info.param); });
 
