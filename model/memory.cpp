@@ -50,7 +50,8 @@ uint64_t Memory::region_base(const std::string& region) const {
   throw std::out_of_range(name_ + ": no region " + region);
 }
 
-sc_time Memory::transfer(const MemAccess& a, uint64_t offset, uint64_t bytes, bool write) {
+sc_time Memory::transfer(const MemAccess& a, uint64_t offset, uint64_t bytes, bool write,
+                         const std::vector<uint64_t>& interleaved) {
   (write ? stats_.bytes_written : stats_.bytes_read) += bytes;
   const uint64_t row_bytes = static_cast<uint64_t>(p_.row_bytes);
   const uint64_t banks = static_cast<uint64_t>(p_.banks);
@@ -75,6 +76,7 @@ sc_time Memory::transfer(const MemAccess& a, uint64_t offset, uint64_t bytes, bo
         ++misses;
         open_row_[bank] = row;
       }
+      for (uint64_t other : interleaved) open_row(other);
       addr += n;
       seg_left -= n;
     }
@@ -89,6 +91,12 @@ sc_time Memory::transfer(const MemAccess& a, uint64_t offset, uint64_t bytes, bo
   const double cycles = static_cast<double>(misses * static_cast<uint64_t>(p_.row_miss_cycles)) +
                         static_cast<double>(bytes) / static_cast<double>(p_.bytes_per_cycle);
   return clock_.cycles(cycles);
+}
+
+void Memory::open_row(uint64_t addr) {
+  const uint64_t row_index = addr / static_cast<uint64_t>(p_.row_bytes);
+  const uint64_t banks = static_cast<uint64_t>(p_.banks);
+  open_row_[row_index % banks] = static_cast<int64_t>(row_index / banks);
 }
 
 }  // namespace gfx

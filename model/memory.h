@@ -40,14 +40,19 @@ class Memory {
   uint64_t region_base(const std::string& region) const;
 
   // Time the memory is busy moving `bytes` of the access starting at
-  // `offset` bytes into it (a chunk of it), updating the open rows.
-  sc_time transfer(const MemAccess& a, uint64_t offset, uint64_t bytes, bool write);
+  // `offset` bytes into it (a chunk of it), updating the open rows. After
+  // each burst, the rows of `interleaved` addresses are opened (no bytes, no
+  // counts): the bursts other masters would have slipped in between had
+  // the bus arbitrated every burst (approx fidelity's stand-in for it).
+  sc_time transfer(const MemAccess& a, uint64_t offset, uint64_t bytes, bool write,
+                   const std::vector<uint64_t>& interleaved = {});
   sc_time read_latency() const { return clock_.cycles(static_cast<double>(p_.cas_cycles)); }
 
   const MemoryStats& stats() const { return stats_; }
   const Clock& clock() const { return clock_; }
 
  private:
+  void open_row(uint64_t addr);
   std::string name_;
   MemoryParams p_;
   uint32_t burst_bytes_;

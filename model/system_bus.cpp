@@ -128,12 +128,26 @@ void SystemBus::grant(int m, const sc_time& now) {
   MasterQueue& q = queues_[m];
   Request& r = q.requests.front();
   // One chunk, across as many of the request's accesses as it reaches.
+  // At approx fidelity the other masters waiting now would each have had a
+  // burst between this chunk's bursts at detailed fidelity, closing rows:
+  // the memory opens their rows between bursts so row misses come out alike.
+  interleaved_.clear();
+  // Masters whose requests arrive while the chunk moves count too.
+  const sc_time horizon = now + clock_.cycles(static_cast<double>(chunk_bytes_) / static_cast<double>(p_.width_bytes));
+  if (chunk_bytes_ > p_.burst_bytes)
+    for (size_t o = 0; o < queues_.size(); ++o) {
+      if (static_cast<int>(o) == m || queues_[o].requests.empty()) continue;
+      const Request& w = queues_[o].requests.front();
+      if (w.stamp > horizon || w.current >= w.accesses.size()) continue;
+      const MemAccess& x = w.accesses[w.current];
+      interleaved_.push_back(x.addr + (w.offset / x.row_bytes) * x.pitch + w.offset % x.row_bytes);
+    }
   uint64_t bytes = 0;
   sc_time mem;
   while (bytes < chunk_bytes_ && r.current < r.accesses.size()) {
     const MemAccess& a = r.accesses[r.current];
     const uint64_t n = std::min(chunk_bytes_ - bytes, a.bytes() - r.offset);
-    if (n > 0) mem += memory_.transfer(a, r.offset, n, r.write);
+    if (n > 0) mem += memory_.transfer(a, r.offset, n, r.write, interleaved_);
     bytes += n;
     r.offset += n;
     if (r.offset >= a.bytes()) {

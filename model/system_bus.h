@@ -8,7 +8,10 @@
 // round robin). A grant moves one chunk (bus.chunk_bytes at approx
 // fidelity, one burst at detailed: bursts are not interleaved on the bus),
 // taking max(bus cycles, memory time)
-// including row misses; a long request is re-arbitrated between chunks.
+// including row misses; a long request is re-arbitrated between chunks. At
+// approx fidelity the rows the other waiting masters' bursts would have
+// opened between the chunk's bursts are opened too (Memory::transfer), so
+// contention costs the row misses it costs at detailed fidelity.
 // Reads block the master until the data has arrived (memory latency
 // included); writes are posted into a per-master write buffer and block
 // only when it is full. Requests issued in the same SystemC time step
@@ -76,6 +79,7 @@ class SystemBus : public sc_core::sc_module, public BusPort {
 
   void arbiter();
   int choose(const sc_time& now);
+  std::vector<uint64_t> interleaved_;  // grant(): the other waiting masters' next addresses
   void grant(int m, const sc_time& now);
 
   BusParams p_;
