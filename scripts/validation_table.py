@@ -117,16 +117,19 @@ def main():
     hz = c["sim"]["gpu_clock_mhz"] * 1e6
     tris = j["frames"][1]["stats"]["setup.triangles_in"]
     per_tri = max(c["vertex"]["cycles_per_vertex"], c["setup"]["cycles_per_triangle"], c["clip"]["cycles_per_primitive"])
+    f1 = j["frames"][1]
     rows.append(("triangle rate", "Mtriangles/s", tris / frame_seconds(j, 1) / 1e6, hz / per_tri / 1e6,
                  f"gpu_clock / max(vertex.cycles_per_vertex, setup, clip) = {hz / 1e6:.0f} MHz / {per_tri:g}",
-                 j["frames"][1]["bottleneck"]))
+                 f1["bottleneck"],
+                 f"vertex busy {100 * f1['busy_cycles']['vertex'] / f1['render_cycles']:.1f}%, waiting for its "
+                 f"fetch {100 * f1['stall_cycles']['vertex'] / f1['render_cycles']:.1f}% of the frame"))
 
     j = run(gfxsim, tmp, "fill", fill_trace(1000), [fid])
     frags = j["frames"][1]["stats"]["raster.fragments"]
     peak = j["config"]["fragment"]["fragments_per_cycle"] * hz
     rows.append(("fill rate", "Gfragments/s", frags / frame_seconds(j, 1) / 1e9, peak / 1e9,
                  f"fragment.fragments_per_cycle x gpu_clock = {j['config']['fragment']['fragments_per_cycle']:g} x "
-                 f"{hz / 1e6:.0f} MHz", j["frames"][1]["bottleneck"]))
+                 f"{hz / 1e6:.0f} MHz", j["frames"][1]["bottleneck"], ""))
 
     for label, sets in (("8x8 tiles", []), ("256x1 tiles", ["depth.tile_w=256", "depth.tile_h=1"])):
         j = run(gfxsim, tmp, "depth", depth_trace(16), [fid] + sets)
@@ -136,10 +139,17 @@ def main():
         # Frame 1's depth bytes: half the total (two equal frames).
         depth_bytes = j["bus"]["masters"]["depth"]["bytes"] / 2
         misses = j["memory"]["row_misses"] / max(1, j["memory"]["row_hits"] + j["memory"]["row_misses"])
+        # Memory time of the run spent opening rows, and the bus idle share.
+        miss_s = j["memory"]["row_misses"] * m["row_miss_cycles"] / (m["clock_mhz"] * 1e6)
+        run_s = j["total"]["simulated_us"] * 1e-6
+        busy_s = frame_seconds(j, 1) * 2
+        bus_busy = j["bus"]["busy_cycles"] / (b["clock_mhz"] * 1e6)
         rows.append((f"depth bandwidth, {label}", "GB/s", depth_bytes / frame_seconds(j, 1) / 1e9,
                      min(mem_peak, bus_peak) / 1e9,
                      f"min(memory {m['bytes_per_cycle']} B x {m['clock_mhz']:g} MHz, bus {b['width_bytes']} B x "
-                     f"{b['clock_mhz']:g} MHz); row misses {100 * misses:.0f}% of accesses", j["frames"][1]["bottleneck"]))
+                     f"{b['clock_mhz']:g} MHz)", j["frames"][1]["bottleneck"],
+                     f"row misses on {100 * misses:.0f}% of bursts cost {100 * miss_s / busy_s:.0f}% of the frames' time; "
+                     f"the bus is idle {100 * max(0.0, 1 - bus_busy / busy_s):.0f}% of it (read latency between windows)"))
 
     j = run(gfxsim, tmp, "scanout", scanout_trace(6), [fid])
     v = j["video"]
@@ -147,14 +157,14 @@ def main():
     seconds = v["refreshes"] / v["refresh_hz"]
     rows.append(("scan-out", "GB/s", v["bytes"] / seconds / 1e9, demand / 1e9,
                  f"pixel clock {v['pixel_clock_mhz']:.2f} MHz x 4 B x active/total area; {v['underruns']} underruns",
-                 "video"))
+                 "video", ""))
 
     print(f"Timed model ({a.fidelity}) against its configured peaks; default configuration\n")
-    print("| limit | measured | peak | measured / peak | peak from | frame-1 bottleneck |")
-    print("|---|---|---|---|---|---|")
-    for name, unit, got, peak, how, neck in rows:
+    print("| limit | measured | peak | measured / peak | peak from | frame-1 bottleneck | where the rest goes |")
+    print("|---|---|---|---|---|---|---|")
+    for name, unit, got, peak, how, neck, why in rows:
         flag = "" if got >= 0.95 * peak else " **below 95%**"
-        print(f"| {name} | {got:.3f} {unit} | {peak:.3f} {unit} | {got / peak:.3f}{flag} | {how} | {neck} |")
+        print(f"| {name} | {got:.3f} {unit} | {peak:.3f} {unit} | {got / peak:.3f}{flag} | {how} | {neck} | {why} |")
 
 
 if __name__ == "__main__":
