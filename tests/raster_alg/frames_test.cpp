@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -204,6 +205,37 @@ TEST_F(Frames, TimedModeSameFramesOtherCycles) {
     EXPECT_TRUE(frames(got_dir) == want) << a << ": frames differ from tiled";
     EXPECT_NE(got["units"]["raster"]["busy_cycles"].get<double>(), base_busy) << a << ": same raster cycles as tiled";
   }
+}
+
+// raster.line_algorithm = dda in a whole run: lines of every slope, 1 and 3
+// pixels wide, are drawn by the DDA (none left to the GL rule), and the
+// frame differs from GL's only in a few pixels.
+TEST_F(Frames, DdaLinesInAWholeRun) {
+  std::ostringstream t;
+  t << "gfxtrace 1\nwindow 160 120\nglMatrixMode GL_PROJECTION\nglOrtho 0 160 0 120 -1 1\nglMatrixMode GL_MODELVIEW\n"
+    << "glClearColor 0 0 0 1\nglClear GL_COLOR_BUFFER_BIT\nglColor3ub 255 255 255\n";
+  for (int width : {1, 3}) {
+    t << "glLineWidth " << width << "\nglBegin GL_LINES\n";
+    for (int k = 0; k < 24; ++k) {
+      const double a = k * 2 * M_PI / 24;
+      t << "glVertex2f " << 80 + 10 * std::cos(a) << " " << 60 + 10 * std::sin(a) << "\nglVertex2f "
+        << 80 + 55 * std::cos(a) << " " << 60 + 55 * std::sin(a) << "\n";
+    }
+    t << "glEnd\n";
+  }
+  t << "present\n";
+  const fs::path trace = dir() / "lines.gtr";
+  std::ofstream(trace) << t.str();
+  fs::path gl_dir, dda_dir;
+  const nlohmann::json gl = run(trace, "tiled", kFunctional, &gl_dir);
+  const nlohmann::json dda = run(trace, "tiled", kFunctional + " --set raster.line_algorithm=dda", &dda_dir);
+  ASSERT_TRUE(gl.contains("total") && dda.contains("total"));
+  EXPECT_EQ(total(dda, "raster.dda_lines"), 48u);
+  EXPECT_EQ(total(dda, "raster.dda_fallbacks"), 0u);
+  EXPECT_FALSE(gl.at("total").contains("raster.dda_lines"));
+  const double g = static_cast<double>(total(gl, "raster.fragments")), d = static_cast<double>(total(dda, "raster.fragments"));
+  EXPECT_GT(g, 2000);
+  EXPECT_NEAR(d, g, 0.05 * g) << "one pixel per column, as GL's diamond exit";
 }
 
 // The small table's counters: in report.json's total and in report.txt,
