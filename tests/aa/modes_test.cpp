@@ -122,5 +122,20 @@ TEST(AaTimed, MultisampledDepthGoesThroughTheBus) {
   EXPECT_LT(stat(msaa, "aa.shaded"), stat(msaa, "aa.samples_covered")) << "msaa shades once per pixel";
 }
 
+// The functional cores make the image, the timed units add only time: the
+// same frames in both modes, on a 2D scene and a depth-tested one.
+TEST(AaTimed, FramesEqualFunctional) {
+  TempDir dir("aa_same");
+  const fs::path radial = timed_test::gen("radial --size 64x48 --count 16", dir / "radial.gtrb");
+  const fs::path sphere = timed_test::gen("sphere --size 64x48 --count 400", dir / "sphere.gtrb");
+  for (const fs::path& trace : {radial, sphere})
+    for (const std::string& m : {mode_sets("ssaa", 16), mode_sets("msaa", 4), mode_sets("line", 1)}) {
+      const Image f = render(trace, m, dir, "f");
+      const Image t = render(trace, m + " --set sim.mode=timed", dir, "t");
+      ASSERT_GT(f.width, 0u);
+      EXPECT_EQ(f, t) << trace.filename() << m;
+    }
+}
+
 }  // namespace
 }  // namespace gfx::aa_test
