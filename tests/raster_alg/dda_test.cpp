@@ -50,6 +50,11 @@ TEST(Dda, HandComputedXMajorLine) {
   EXPECT_EQ(out.pixels, picture({"##......", "..###...", ".....##.", ".......#"}));
   EXPECT_EQ(e.work().dda.lines, 1u);
   EXPECT_EQ(e.work().tiled.fragments, 0u) << "the line went to the GL rule";
+  // GL's parallelogram gives the tie at x = 4 to the larger row (its edge
+  // ownership), the one pixel where the two rules differ on this line.
+  RasterEngine gl = engine(RasterAlgorithm::Tiled);
+  EXPECT_EQ(dda_line(gl, at(0.5f, 0.5f), at(8.5f, 3.5f), 1.0f).pixels,
+            picture({"##......", "..##....", "....###.", ".......#"}));
 }
 
 // A horizontal line 3 pixels wide lights three rows per column, and a
@@ -120,8 +125,9 @@ TEST(Dda, OnePixelPerColumnOfAnXMajorLine) {
   EXPECT_EQ(e.work().dda.fallbacks, 0u);
 }
 
-// The DDA and GL's diamond-exit lines agree away from ties: over random
-// 1-pixel lines the pixels of one that the other lacks are a small share.
+// The DDA and GL's diamond-exit lines agree away from ties: random float
+// ends almost never tie, so the pixels of one rule that the other lacks
+// are at most 1 in 1000 (0 of 20,938 when this was written).
 TEST(Dda, MostlyAgreesWithTheGlRule) {
   std::mt19937_64 rng(12);
   std::uniform_real_distribution<float> pos(0.0f, 150.0f);
@@ -140,7 +146,9 @@ TEST(Dda, MostlyAgreesWithTheGlRule) {
     differ += sym.size();
   }
   EXPECT_GT(total, 10000u);
-  EXPECT_LT(static_cast<double>(differ), 0.01 * static_cast<double>(total)) << differ << " of " << total;
+  EXPECT_LE(static_cast<double>(differ), 0.001 * static_cast<double>(total)) << differ << " of " << total;
+  RecordProperty("gl_pixels", static_cast<int>(total));
+  RecordProperty("pixels_in_one_rule_only", static_cast<int>(differ));
 }
 
 }  // namespace
