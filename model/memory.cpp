@@ -1,6 +1,8 @@
 #include "memory.h"
 
 #include <algorithm>
+#include <cstring>
+#include <new>
 
 namespace gfx {
 
@@ -23,24 +25,25 @@ uint64_t Memory::map_region(const std::string& region, uint64_t bytes) {
   const uint64_t align = static_cast<uint64_t>(p_.row_bytes * p_.banks);
   for (Region& r : regions_) {
     if (r.name != region) continue;
-    if (bytes <= r.bytes.size()) {
-      r.bytes.assign(r.bytes.size(), 0);
+    if (bytes <= r.size) {
+      std::memset(r.bytes.get(), 0, r.size);
       return r.base;
     }
-    r.bytes.clear();
-    r.bytes.shrink_to_fit();
+    r.bytes.reset();
+    r.size = 0;
     r.name += " (unmapped)";
     break;
   }
-  Region r{region, next_base_, std::vector<uint8_t>(bytes)};
+  std::unique_ptr<uint8_t, FreeBytes> mem(static_cast<uint8_t*>(std::calloc(bytes ? bytes : 1, 1)));
+  if (!mem) throw std::bad_alloc();
+  regions_.push_back(Region{region, next_base_, bytes, std::move(mem)});
   next_base_ = (next_base_ + bytes + align - 1) / align * align;
-  regions_.push_back(std::move(r));
   return regions_.back().base;
 }
 
 uint8_t* Memory::data(uint64_t addr) {
   for (Region& r : regions_)
-    if (addr >= r.base && addr < r.base + r.bytes.size()) return r.bytes.data() + (addr - r.base);
+    if (addr >= r.base && addr < r.base + r.size) return r.bytes.get() + (addr - r.base);
   throw std::out_of_range(name_ + ": no memory mapped at this address");
 }
 

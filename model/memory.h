@@ -12,6 +12,8 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -57,10 +59,16 @@ class Memory {
   MemoryParams p_;
   uint32_t burst_bytes_;
   Clock clock_;
+  // calloc'd: the OS hands out zero pages on first touch, so a large region
+  // the run barely uses (the 16 MiB vertex heap) costs no memset.
+  struct FreeBytes {
+    void operator()(uint8_t* p) const { std::free(p); }
+  };
   struct Region {
     std::string name;
     uint64_t base;
-    std::vector<uint8_t> bytes;
+    uint64_t size;
+    std::unique_ptr<uint8_t, FreeBytes> bytes;
   };
   std::vector<Region> regions_;
   uint64_t next_base_ = 0;
