@@ -41,8 +41,11 @@ ClipVertex lerp_d(const ClipVertex& out, const ClipVertex& in, double t) {
 }
 
 // Round to nearest, ties to even (cvtps2dq), saturating instead of UB.
+// A NaN (w = 0 at the origin: 0 * 1/0) has no integer; it snaps to 0, and
+// the vertex is marked non-finite so that its primitive is dropped.
 int64_t snap_fixed(float window_coord) {
   const float v = std::nearbyint((window_coord - 0.5f) * 256.0f);
+  if (std::isnan(v)) return 0;
   return static_cast<int64_t>(std::clamp(v, -2.0e9f, 2.0e9f));
 }
 

@@ -132,13 +132,9 @@ TEST(ClipViewport, NonFiniteAndBeyondTheLimitAreMarked) {
 // A vertex with w = 0 and x = y = z = 0 passes every clip test (0 <= 0),
 // so it reaches the viewport transform, where 0 * (1/0) is NaN; it must be
 // marked non-finite (the setup then drops its triangle).
-// DISABLED: bug (undefined behaviour, seen only with
-// -fsanitize=float-cast-overflow, which GFXSIM_SANITIZE's "undefined" set
-// does not include): clip_core.cpp snap_fixed() converts the NaN with
-// static_cast<int64_t>(std::clamp(NaN, ...)) (clamp passes NaN through):
-// "runtime error: nan is outside the range of representable values of
-// type 'long'". x86 gives INT64_MIN and nothing worse follows, but it is UB.
-TEST(ClipViewport, DISABLED_NaNWindowPositionIsNotConvertedToAnInteger) {
+// (Once undefined behaviour, seen only with -fsanitize=float-cast-overflow:
+// snap_fixed() converted the NaN to an integer; it now snaps NaN to 0.)
+TEST(ClipViewport, NaNWindowPositionIsNotConvertedToAnInteger) {
   ClipCore c;
   c.set_viewport(vp(0, 0, 64, 64), 64);
   EXPECT_FALSE(c.needs_clipping(cv(0, 0, 0, 0)));
@@ -449,11 +445,11 @@ TEST_F(ClipTest, FuzzOutputStaysInTheVolume) {
 // 3e38) next to b = (-0.25, -0.5, 0, -0.125), behind the eye: for the x-
 // plane t = dp_b / (dp_b - dp_a) = -0.375 / -3e38 = 1.25e-39 is a denormal,
 // flushed to 0, so the new vertex is b itself: expected every output
-// vertex inside the clip volume (w > 0), got b with w = -0.125 (and the
-// whole pipeline then lights pixels outside the triangle, see
-// Hostile.DISABLED_HugeWClipUnderflowLightsOutsideTheVolume).
-// DISABLED: bug, clip_core.cpp clip_triangle: lerp(*cur, *prev, dp / denom)
-// and lerp(*prev, *cur, -dp_prev / denom) when the quotient underflows.
+// vertex inside the clip volume (w > 0), got b with w = -0.125.
+// DISABLED: the float clipper keeps this behaviour (Mesa's draw module has
+// it too); the pipeline detects it and clips the triangle again in double
+// precision, so no pixel is lit outside the volume
+// (Hostile.HugeWClipUnderflowLightsOutsideTheVolume passes).
 TEST_F(ClipTest, DISABLED_UnderflowingTKeepsTheOutsideVertex) {
   const DenormalsAreZero daz;
   clip_.set_viewport(vp(0, 0, 48, 40), 40);
