@@ -11,7 +11,8 @@
 # Environment: BUILD_DIR (default: build), OUT (default: BUILD_DIR/bench-aa),
 #   RUNS (3), SIZE (320x240; radial, comb, random, bunny), SCENES
 #   ("radial comb bunny gears random"), MODES (a subset of the list below,
-#   by label).
+#   by label), WHATIF (extra "unit.key=value ..." for every run, e.g.
+#   "memory.cas_cycles=0 memory.row_miss_cycles=0").
 # Wall times are of a machine shared with other jobs: compare them within
 # one run of this script, and read cycles for the hardware cost.
 set -euo pipefail
@@ -49,6 +50,9 @@ ALL_MODES=(
   "analytic|aa=analytic"
 )
 MODES=${MODES:-}
+WHATIF=${WHATIF:-}
+whatif_args=()
+for kv in $WHATIF; do whatif_args+=(--set "$kv"); done
 
 mkdir -p "$OUT/traces"
 csv=$OUT/aa_bench.csv
@@ -100,6 +104,7 @@ for scene in $SCENES; do
     settings=${entry#*|}
     if [[ -n $MODES && " $MODES " != *" $label "* && $label != analytic ]]; then continue; fi
     read -r -a set_args <<<"$(sets_of "$settings")"
+    set_args+=("${whatif_args[@]}")
     dir=$OUT/$scene/$label
     times=()
     for ((i = 0; i < RUNS; i++)); do
