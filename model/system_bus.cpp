@@ -32,15 +32,17 @@ uint64_t total_bytes(const std::vector<MemAccess>& a) {
 
 }  // namespace
 
-sc_time SystemBus::read(int m, const std::vector<MemAccess>& a, sc_time at) {
-  if (total_bytes(a) == 0) return at;
-  sc_core::sc_event finished;
-  sc_time finish_time;
-  queues_[m].requests.push_back(Request{a, false, at, 0, 0, &finished, &finish_time});
+std::shared_ptr<BusPort::PendingRead> SystemBus::read_async(int m, const std::vector<MemAccess>& a, sc_time at) {
+  auto r = std::make_shared<PendingRead>();
+  if (total_bytes(a) == 0) {
+    r->finish = at;
+    r->granted = true;
+    return r;
+  }
+  queues_[m].requests.push_back(Request{a, false, at, 0, 0, r});
   ++stats_[m].requests;
   request_.notify(sc_core::SC_ZERO_TIME);
-  sc_core::wait(finished);
-  return finish_time;
+  return r;
 }
 
 sc_time SystemBus::write(int m, const std::vector<MemAccess>& a, sc_time at) {
@@ -54,7 +56,7 @@ sc_time SystemBus::write(int m, const std::vector<MemAccess>& a, sc_time at) {
     }
     accepted = std::max(at, sc_core::sc_time_stamp());
   }
-  q.requests.push_back(Request{a, true, accepted, 0, 0, nullptr, nullptr});
+  q.requests.push_back(Request{a, true, accepted, 0, 0, nullptr});
   ++q.posted;
   ++stats_[m].requests;
   request_.notify(sc_core::SC_ZERO_TIME);
@@ -183,8 +185,9 @@ void SystemBus::grant(int m, const sc_time& now) {
       q.drained.notify(d);
     }
   } else {
-    *r.finish_time = bus_free_ + memory_.read_latency();
-    r.finished->notify(*r.finish_time - now);
+    r.read->finish = bus_free_ + memory_.read_latency();
+    r.read->granted = true;
+    r.read->arrived.notify(r.read->finish - now);
   }
   q.requests.pop_front();
 }

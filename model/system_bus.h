@@ -46,7 +46,7 @@ class SystemBus : public sc_core::sc_module, public BusPort {
   int master(const std::string& name) override;
   using BusPort::read;
   using BusPort::write;
-  sc_time read(int master, const std::vector<MemAccess>& a, sc_time at) override;
+  std::shared_ptr<PendingRead> read_async(int master, const std::vector<MemAccess>& a, sc_time at) override;
   sc_time write(int master, const std::vector<MemAccess>& a, sc_time at) override;
   sc_time drain(int master, sc_time at) override;
 
@@ -63,8 +63,7 @@ class SystemBus : public sc_core::sc_module, public BusPort {
     sc_time stamp;        // when the next chunk may start
     size_t current = 0;   // access being moved
     uint64_t offset = 0;  // bytes of it moved so far
-    sc_core::sc_event* finished = nullptr;  // reads: notified when the data is there
-    sc_time* finish_time = nullptr;
+    std::shared_ptr<PendingRead> read;  // reads: told when the data is there
   };
   struct MasterQueue {
     std::deque<Request> requests;

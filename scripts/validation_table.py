@@ -112,17 +112,20 @@ def main():
     fid = f"sim.fidelity={a.fidelity}"
     rows = []
 
-    j = run(gfxsim, tmp, "triangles", strip_trace(100002), [fid])
-    c = j["config"]
-    hz = c["sim"]["gpu_clock_mhz"] * 1e6
-    tris = j["frames"][1]["stats"]["setup.triangles_in"]
-    per_tri = max(c["vertex"]["cycles_per_vertex"], c["setup"]["cycles_per_triangle"], c["clip"]["cycles_per_primitive"])
-    f1 = j["frames"][1]
-    rows.append(("triangle rate", "Mtriangles/s", tris / frame_seconds(j, 1) / 1e6, hz / per_tri / 1e6,
-                 f"gpu_clock / max(vertex.cycles_per_vertex, setup, clip) = {hz / 1e6:.0f} MHz / {per_tri:g}",
-                 f1["bottleneck"],
-                 f"vertex busy {100 * f1['busy_cycles']['vertex'] / f1['render_cycles']:.1f}%, waiting for its "
-                 f"fetch {100 * f1['stall_cycles']['vertex'] / f1['render_cycles']:.1f}% of the frame"))
+    strip = strip_trace(100002)
+    for label, sets in (("", []), (", 256-vertex fetch batches", ["vertex.batch_vertices=256"])):
+        j = run(gfxsim, tmp, "triangles", strip, [fid] + sets)
+        c = j["config"]
+        hz = c["sim"]["gpu_clock_mhz"] * 1e6
+        tris = j["frames"][1]["stats"]["setup.triangles_in"]
+        per_tri = max(c["vertex"]["cycles_per_vertex"], c["setup"]["cycles_per_triangle"],
+                      c["clip"]["cycles_per_primitive"])
+        f1 = j["frames"][1]
+        rows.append((f"triangle rate{label}", "Mtriangles/s", tris / frame_seconds(j, 1) / 1e6, hz / per_tri / 1e6,
+                     f"gpu_clock / max(vertex.cycles_per_vertex, setup, clip) = {hz / 1e6:.0f} MHz / {per_tri:g}",
+                     f1["bottleneck"],
+                     f"vertex busy {100 * f1['busy_cycles']['vertex'] / f1['render_cycles']:.1f}%, waiting for its "
+                     f"fetch {100 * f1['stall_cycles']['vertex'] / f1['render_cycles']:.1f}% of the frame"))
 
     j = run(gfxsim, tmp, "fill", fill_trace(1000), [fid])
     frags = j["frames"][1]["stats"]["raster.fragments"]

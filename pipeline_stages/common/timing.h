@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -238,9 +239,23 @@ class BusPort {
   virtual ~BusPort() = default;
   // The id of a named master ("depth", "color", ...), registered on first use.
   virtual int master(const std::string& name) = 0;
+  // A read in flight: its data arrives at `finish` once `granted`.
+  struct PendingRead {
+    sc_core::sc_event arrived;
+    sc_time finish;
+    bool granted = false;
+  };
+  // Non-blocking read issued at `at` (>= SystemC's time): a unit fetches its
+  // next batch while it works on this one, then complete()s it.
+  virtual std::shared_ptr<PendingRead> read_async(int master, const std::vector<MemAccess>& a, sc_time at) = 0;
+  // Blocks until the read's data has arrived; returns that time.
+  static sc_time complete(PendingRead& r) {
+    if (!r.granted || r.finish > sc_core::sc_time_stamp()) sc_core::wait(r.arrived);
+    return r.finish;
+  }
   // Blocking read issued at `at` (>= SystemC's time): returns when the data
   // has arrived, with that time. Several accesses make one request.
-  virtual sc_time read(int master, const std::vector<MemAccess>& a, sc_time at) = 0;
+  sc_time read(int master, const std::vector<MemAccess>& a, sc_time at) { return complete(*read_async(master, a, at)); }
   // Posted write issued at `at`: returns the time it was accepted (later
   // than `at` only when the master's write buffer was full).
   virtual sc_time write(int master, const std::vector<MemAccess>& a, sc_time at) = 0;

@@ -25,16 +25,17 @@ void VertexUnit::run() {
   }
 }
 
-void VertexUnit::fetch_batch(const DrawWork& d, uint32_t from, uint32_t to) {
+VertexUnit::InFlight VertexUnit::issue_batch(const DrawWork& d, uint32_t from, uint32_t to, sc_time at) {
   const DrawCommand& c = d.cmd;
-  uint32_t misses = 0;
+  InFlight f;
+  f.to = to;
   for (uint32_t p = from; p < to; ++p) {
     const uint32_t index = c.indices ? c.indices[p] : c.first + p;
     if (std::find(cache_tags_.begin(), cache_tags_.begin() + cache_fill_, index) != cache_tags_.begin() + cache_fill_) {
       ++ustats_.cache_hits;
       continue;
     }
-    ++misses;
+    ++f.misses;
     ++ustats_.cache_misses;
     if (!cache_tags_.empty()) {
       cache_tags_[cache_next_] = index;
@@ -42,27 +43,33 @@ void VertexUnit::fetch_batch(const DrawWork& d, uint32_t from, uint32_t to) {
       cache_fill_ = std::min(cache_fill_ + 1, cache_tags_.size());
     }
   }
-  // Double-buffered fetch: this batch's reads went out when the previous
-  // batch's shading started (or at the draw's start), so their latency hides
-  // behind that work; the unit stalls only for what is left of it.
-  const sc_time issue = std::max(fetch_issue_, sc_core::sc_time_stamp());
-  sc_time ready = issue;
   if (c.indices) {
     const MemAccess ia{d.index_addr + static_cast<uint64_t>(from) * c.index_bytes, (to - from) * c.index_bytes, 1, 0};
-    ready = std::max(ready, bus_.read(master_, ia, issue));
+    f.reads.push_back(bus_.read_async(master_, {ia}, at));
   }
-  if (misses > 0) {
+  if (f.misses > 0) {
     // The missing vertices' bytes, one read per stream, from the first one.
     const uint32_t first_index = c.indices ? c.indices[from] : c.first + from;
     for (const DrawWork::Stream& s : d.streams) {
-      const MemAccess a{s.addr + static_cast<uint64_t>(first_index) * s.stride, misses * s.element_bytes, 1, 0};
+      const MemAccess a{s.addr + static_cast<uint64_t>(first_index) * s.stride, f.misses * s.element_bytes, 1, 0};
       ustats_.fetched_bytes += a.bytes();
-      ready = std::max(ready, bus_.read(master_, a, issue));
+      f.reads.push_back(bus_.read_async(master_, {a}, at));
     }
   }
+  return f;
+}
+
+void VertexUnit::fetch_batch(const DrawWork& d, uint32_t from, uint32_t to) {
+  InFlight cur = next_.to == to ? std::move(next_) : issue_batch(d, from, to, local_time());
+  next_ = InFlight{};
+  sc_time ready = local_time();
+  for (const auto& r : cur.reads) ready = std::max(ready, BusPort::complete(*r));
   stall_until(ready);
-  fetch_issue_ = local_time();
-  work(misses * (p_.cycles_per_vertex + p_.cycles_per_light * stage_.active_lights()));
+  // Double buffering: the next batch's reads go out as this one's shading
+  // starts, so their latency hides behind it.
+  const uint32_t batch = static_cast<uint32_t>(p_.batch_vertices);
+  if (to < d.cmd.count) next_ = issue_batch(d, to, std::min(d.cmd.count, to + batch), local_time());
+  work(cur.misses * (p_.cycles_per_vertex + p_.cycles_per_light * stage_.active_lights()));
 }
 
 void VertexUnit::draw(const Work& w) {
@@ -73,7 +80,7 @@ void VertexUnit::draw(const Work& w) {
   stage_.shade(d.cmd);
   cache_tags_.assign(static_cast<size_t>(p_.cache_entries), 0);
   cache_next_ = cache_fill_ = 0;
-  fetch_issue_ = local_time();
+  next_ = InFlight{};
   const uint32_t batch = static_cast<uint32_t>(p_.batch_vertices);
   const size_t per_item = grain_.primitives_per_item();
   uint32_t fetched_to = 0;
@@ -98,7 +105,10 @@ void VertexUnit::draw(const Work& w) {
       fresh();
     }
   });
-  if (fetched_to < d.cmd.count) fetch_batch(d, fetched_to, d.cmd.count);
+  for (uint32_t to; fetched_to < d.cmd.count; fetched_to = to) {  // positions no primitive used
+    to = std::min(d.cmd.count, fetched_to + batch);
+    fetch_batch(d, fetched_to, to);
+  }
   if (!out.primitives.empty()) give(std::move(out));
 }
 

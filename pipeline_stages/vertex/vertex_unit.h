@@ -10,7 +10,7 @@
 // `vertex.batch_vertices` positions, as one read of the batch's missing
 // vertices' bytes (the same at both fidelities: it is the hardware's fetch
 // grain, not the model's), double-buffered: a batch's reads go out as the
-// previous batch's shading starts.
+// previous batch's shading starts (BusPort::read_async).
 #pragma once
 
 #include <deque>
@@ -43,7 +43,16 @@ class VertexUnit : public PipelineUnit {
  private:
   void run();
   void draw(const Work& w);
-  // Charges fetch and shading of positions [from, to) of the draw.
+  // A batch's reads in flight and the vertices it must shade.
+  struct InFlight {
+    uint32_t to = 0, misses = 0;
+    std::vector<std::shared_ptr<BusPort::PendingRead>> reads;
+  };
+  // Runs positions [from, to) through the post-transform cache and issues
+  // the reads of its index and missing vertices at `at`.
+  InFlight issue_batch(const DrawWork& d, uint32_t from, uint32_t to, sc_time at);
+  // Charges fetch and shading of positions [from, to) of the draw (batches
+  // in order), issuing the next batch's reads as this one's shading starts.
   void fetch_batch(const DrawWork& d, uint32_t from, uint32_t to);
 
   VertexParams p_;
@@ -56,7 +65,7 @@ class VertexUnit : public PipelineUnit {
   // Post-transform cache tags, FIFO replacement: a ring of indices.
   std::vector<uint32_t> cache_tags_;
   size_t cache_next_ = 0, cache_fill_ = 0;
-  sc_time fetch_issue_;  // when the next batch's reads go out (the current batch's shading start)
+  InFlight next_;  // the next batch's reads (to == 0: none)
   VertexUnitStats ustats_;
 };
 
