@@ -68,8 +68,8 @@ void AaUnit::flush_caches() {
   std::vector<MemAccess> c, z;
   for (int64_t t : color_cache_.flush()) c.push_back(color_cache_.tile_access(t, color_addr_, pitch, static_cast<int>(slot_bytes()), w, h));
   for (int64_t t : depth_cache_.flush()) z.push_back(depth_cache_.tile_access(t, depth_addr_, pitch, static_cast<int>(slot_bytes()), w, h));
-  if (!c.empty()) bus_->write(color_master_, c, local_time());
-  if (!z.empty()) bus_->write(depth_master_, z, local_time());
+  if (!c.empty()) stall_until(bus_->write(color_master_, c, local_time()));
+  if (!z.empty()) stall_until(bus_->write(depth_master_, z, local_time()));
 }
 
 void AaUnit::primitives(const Work& w) {
@@ -81,8 +81,8 @@ void AaUnit::primitives(const Work& w) {
     for (const SetupTriangle& t : setups) stage_.draw(t, state);
     const uint64_t bytes = setups.size() * static_cast<uint64_t>(p_.aa_keys.aa_prim_bytes);
     if (bin_bytes_ > 0 && bytes > 0) {
-      bus_->write(color_master_, MemAccess{bin_addr_ + bin_head_ % bin_bytes_, static_cast<uint32_t>(std::min(bytes, bin_bytes_)), 1, 0},
-                  local_time());
+      stall_until(bus_->write(color_master_, MemAccess{bin_addr_ + bin_head_ % bin_bytes_, static_cast<uint32_t>(std::min(bytes, bin_bytes_)), 1, 0},
+                  local_time()));
       bin_head_ += bytes;
     }
     work(static_cast<double>(setups.size()));
@@ -133,8 +133,8 @@ void AaUnit::primitives(const Work& w) {
         }
       }
     }
-    if (!z_writes.empty()) bus_->write(depth_master_, z_writes, local_time());
-    if (!c_writes.empty()) bus_->write(color_master_, c_writes, local_time());
+    if (!z_writes.empty()) stall_until(bus_->write(depth_master_, z_writes, local_time()));
+    if (!c_writes.empty()) stall_until(bus_->write(color_master_, c_writes, local_time()));
     if (!z_reads.empty()) stall_until(bus_->read(depth_master_, z_reads, local_time()));
     if (!c_reads.empty()) stall_until(bus_->read(color_master_, c_reads, local_time()));
     work(cycles * static_cast<double>(last - first) / static_cast<double>(touches.size()));
@@ -147,7 +147,7 @@ void AaUnit::clear(const Work& w) {
   if (stage_.options().mode == AaMode::Line || stage_.options().mode == AaMode::Analytic) {
     stage_.clear(w.clear);
     if (bin_bytes_ > 0) {
-      bus_->write(color_master_, MemAccess{bin_addr_ + bin_head_ % bin_bytes_, static_cast<uint32_t>(p_.aa_keys.aa_prim_bytes), 1, 0}, local_time());
+      stall_until(bus_->write(color_master_, MemAccess{bin_addr_ + bin_head_ % bin_bytes_, static_cast<uint32_t>(p_.aa_keys.aa_prim_bytes), 1, 0}, local_time()));
       bin_head_ += static_cast<uint64_t>(p_.aa_keys.aa_prim_bytes);
     }
     work(1);
@@ -164,11 +164,11 @@ void AaUnit::clear(const Work& w) {
   const uint64_t x_off = static_cast<uint64_t>(r.x0) * slot_bytes();
   uint64_t bytes = 0;
   if (a.color) {
-    bus_->write(color_master_, rows(color_addr_ + x_off, pitch, r.y0, r.y1, row_bytes), local_time());
+    stall_until(bus_->write(color_master_, rows(color_addr_ + x_off, pitch, r.y0, r.y1, row_bytes), local_time()));
     bytes += row_bytes * static_cast<uint64_t>(r.y1 - r.y0);
   }
   if (a.depth) {
-    bus_->write(depth_master_, rows(depth_addr_ + x_off, pitch, r.y0, r.y1, row_bytes), local_time());
+    stall_until(bus_->write(depth_master_, rows(depth_addr_ + x_off, pitch, r.y0, r.y1, row_bytes), local_time()));
     bytes += row_bytes * static_cast<uint64_t>(r.y1 - r.y0);
   }
   work(static_cast<double>(bytes) / clear_rate_);
@@ -181,11 +181,19 @@ void AaUnit::present_points() {
   const AaStats d = aa_delta(stage_.stats(), before);
   const int width = stage_.width(), height = stage_.height();
   const uint64_t pitch = static_cast<uint64_t>(width) * slot_bytes();
+  // Double-buffered: a band's samples are read while the one before resolves.
+  const auto issue = [&](int y0) {
+    return bus_->read_async(color_master_, {rows(color_addr_, pitch, y0, std::min(height, y0 + kBandLines), pitch)},
+                            local_time());
+  };
+  std::shared_ptr<BusPort::PendingRead> next = height > 0 ? issue(0) : nullptr;
   for (int y0 = 0; y0 < height; y0 += kBandLines) {
     const int y1 = std::min(height, y0 + kBandLines);
-    stall_until(bus_->read(color_master_, rows(color_addr_, pitch, y0, y1, pitch), local_time()));
+    stall_until(BusPort::complete(*next));
+    if (y1 < height) next = issue(y1);
     work(static_cast<double>(d.resolve_taps) * (y1 - y0) / height / p_.aa_keys.aa_resolve_per_cycle);
-    bus_->write(color_master_, rows(fb_->back_addr(), fb_->pitch, y0, y1, static_cast<uint64_t>(width) * 4), local_time());
+    stall_until(bus_->write(color_master_, rows(fb_->back_addr(), fb_->pitch, y0, y1, static_cast<uint64_t>(width) * 4),
+                            local_time()));
   }
 }
 
@@ -199,24 +207,37 @@ void AaUnit::line_pass(const AaStats& s, bool horizontal) {
                          static_cast<double>(s.line_pixels) / p_.aa_keys.aa_line_pixels_per_cycle;
   const uint64_t bins = std::min(binned_bytes_, bin_bytes_);
   const uint64_t inter_pitch = static_cast<uint64_t>(width) * 8;
+  // A band's reads: the bins of the primitives that start in it (read once
+  // per pass) and, in the vertical pass, the horizontal results of its
+  // columns. Double-buffered: band b + 1's go out as band b's work starts.
+  const auto issue = [&](int b) {
+    std::vector<std::shared_ptr<BusPort::PendingRead>> r;
+    const int v0 = b * kBandLines, v1 = std::min(lines, v0 + kBandLines);
+    const uint64_t lo = bins * static_cast<uint64_t>(b) / bands, hi = bins * static_cast<uint64_t>(b + 1) / bands;
+    if (hi > lo)
+      r.push_back(bus_->read_async(color_master_, {MemAccess{bin_addr_ + lo, static_cast<uint32_t>(hi - lo), 1, 0}},
+                                   local_time()));
+    if (!horizontal) {
+      const MemAccess a{line_addr_ + static_cast<uint64_t>(v0) * 8, static_cast<uint32_t>((v1 - v0) * 8),
+                        static_cast<uint32_t>(height), inter_pitch};
+      r.push_back(bus_->read_async(color_master_, {a}, local_time()));
+    }
+    return r;
+  };
+  auto next = issue(0);
   for (int b = 0; b < bands; ++b) {
     const int v0 = b * kBandLines, v1 = std::min(lines, v0 + kBandLines);
-    // Bins of the primitives that start in this band, read once per pass.
-    const uint64_t lo = bins * static_cast<uint64_t>(b) / bands, hi = bins * static_cast<uint64_t>(b + 1) / bands;
-    if (hi > lo) stall_until(bus_->read(color_master_, MemAccess{bin_addr_ + lo, static_cast<uint32_t>(hi - lo), 1, 0}, local_time()));
-    if (!horizontal) {
-      // The horizontal results of these columns.
-      MemAccess a{line_addr_ + static_cast<uint64_t>(v0) * 8, static_cast<uint32_t>((v1 - v0) * 8),
-                  static_cast<uint32_t>(height), inter_pitch};
-      stall_until(bus_->read(color_master_, a, local_time()));
-    }
+    sc_time ready = local_time();
+    for (const auto& r : next) ready = std::max(ready, BusPort::complete(*r));
+    stall_until(ready);
+    if (b + 1 < bands) next = issue(b + 1);
     work(compute / bands);
     if (horizontal) {
-      bus_->write(color_master_, rows(line_addr_, inter_pitch, v0, v1, inter_pitch), local_time());
+      stall_until(bus_->write(color_master_, rows(line_addr_, inter_pitch, v0, v1, inter_pitch), local_time()));
     } else {
       MemAccess a{fb_->back_addr() + static_cast<uint64_t>(v0) * 4, static_cast<uint32_t>((v1 - v0) * 4),
                   static_cast<uint32_t>(height), fb_->pitch};
-      bus_->write(color_master_, a, local_time());
+      stall_until(bus_->write(color_master_, a, local_time()));
     }
   }
 }

@@ -23,6 +23,9 @@
 //              (aa_line_pixels_per_cycle); the horizontal pass writes an
 //              intermediate RGBA8 + weight buffer (8 B/pixel) that the
 //              vertical pass reads before writing the colour buffer.
+// Bands are double-buffered: band b + 1's reads go out as band b's work
+// starts (BusPort::read_async), and posted writes stall the unit only when
+// the write buffer is full.
 // Simplified: a pass's memory traffic and work are spread evenly over its
 // bands of 16 lines; the sample buffers live in the same memory as the
 // frame buffer (system, or the dedicated frame-buffer memory).

@@ -7,7 +7,7 @@ find_package(benchmark REQUIRED)
 
 function(gfx_benchmark name)
   cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${B_SOURCES})
+  add_executable(${name} ${B_SOURCES} $<TARGET_OBJECTS:gfx_unit_sc_stub>)
   target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark)
   target_compile_options(${name} PRIVATE ${GFXSIM_WARNINGS})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

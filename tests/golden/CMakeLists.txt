@@ -13,7 +13,7 @@ target_compile_options(gfx_golden PRIVATE ${GFXSIM_WARNINGS})
 gfx_unit_test(gfx_golden_test SOURCES golden_flat_test.cpp golden_lit_test.cpp golden_harness_test.cpp
               LIBS gfx_golden gfx_reference gfx_model gfx_pipeline LABELS golden)
 
-add_executable(gfx_golden_table golden_table.cpp)
+add_executable(gfx_golden_table golden_table.cpp $<TARGET_OBJECTS:gfx_unit_sc_stub>)
 target_link_libraries(gfx_golden_table PRIVATE gfx_golden)
 target_compile_options(gfx_golden_table PRIVATE ${GFXSIM_WARNINGS})
 set_target_properties(gfx_golden_table PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
