@@ -16,38 +16,24 @@
 #include <string>
 #include <vector>
 
+#include "../pipeline/pipeline_test_util.h"
 #include "common/render_state.h"
 #include "raster/raster_engine.h"
 #include "setup/setup_core.h"
+
+namespace gfx::ptest {
+inline std::ostream& operator<<(std::ostream& s, const Pixel& p) { return s << "(" << p.x << "," << p.y << ")"; }
+}  // namespace gfx::ptest
 
 namespace gfx::rtest {
 
 inline constexpr RasterAlgorithm kTriangleAlgorithms[] = {RasterAlgorithm::Tiled, RasterAlgorithm::EdgeEquation,
                                                           RasterAlgorithm::EdgeWalk, RasterAlgorithm::SmallTable};
 
-// A window vertex at device fixed point (X, Y): pixel (px, py) has its
-// sample at (256 px, 256 py); the float position matches it.
-inline WindowVertex fixed_vertex(int64_t X, int64_t Y) {
-  WindowVertex w{};
-  w.fx = X;
-  w.fy = Y;
-  w.x = static_cast<float>(X) / 256.0f + 0.5f;
-  w.y = static_cast<float>(Y) / 256.0f + 0.5f;
-  w.z = 0.5f;
-  w.inv_w = 1.0f;
-  w.finite = true;
-  w.front_color = {1, 1, 1, 1};
-  w.back_color = {1, 1, 1, 1};
-  return w;
-}
-inline WindowVertex pixel_vertex(int64_t px, int64_t py) { return fixed_vertex(px * 256, py * 256); }
-
-struct Pixel {
-  int x, y;
-  bool operator<(const Pixel& o) const { return y != o.y ? y < o.y : x < o.x; }
-  bool operator==(const Pixel& o) const { return x == o.x && y == o.y; }
-};
-inline std::ostream& operator<<(std::ostream& s, const Pixel& p) { return s << "(" << p.x << "," << p.y << ")"; }
+// Window vertices from device fixed point and pixels, as the core tests have them.
+using ptest::fixed_vertex;
+using ptest::pixel_vertex;
+using ptest::Pixel;
 
 // A set-up core with GL's default state over `draw`.
 class PrimitiveSetup {
