@@ -21,12 +21,16 @@ using namespace gl;
 // reference, or a list deleted during the compile), in either order: e.g.
 // glNewList 1 GL_COMPILE, glBegin GL_LINE_LOOP, glVertex2f 1 2, glNormal3f
 // 4 3 -2, glEnd, glCallList 4, glEndList (found by fuzzing, reproduced in C
-// on OSMesa). The reference refuses that mix; lists that call existing
-// lists, or hold glBegin without calls, are kept.
+// on OSMesa). With a list that exists, the same mix (glCallList 1, glBegin
+// GL_QUADS, glVertex2f, glEndList) makes glEndList memcpy 32 bytes past a
+// realloc'd buffer (AddressSanitizer, inside libOSMesa). The reference
+// refuses any list that holds a glBegin and calls a list; lists with only
+// one of the two are kept.
 void ReferenceRenderer::track_list_compile(const Call& c) {
   constexpr const char* kRefusal =
-      "{}: a display list that holds a glBegin and calls a list not defined (or deleted) can crash "
-      "Mesa 22.3, so the reference refuses the trace";
+      "{}: a display list that holds a glBegin and calls another list can crash Mesa 22.3 (a missing "
+      "list) or make it read past a buffer (an existing one, seen by AddressSanitizer), so the reference "
+      "refuses the trace";
   const auto refuse = [&] { throw ReplayError(fmt::format(kRefusal, trace::call_info(c.id).name)); };
   switch (c.id) {
     case CallId::glListBase: compiling_body_.sets_base = true; break;
@@ -46,9 +50,8 @@ void ReferenceRenderer::track_list_compile(const Call& c) {
         for (size_t k = 0; k < names.size() && !missing; ++k) missing = !glIsList(GLuint(names[k] + *list_base_));
       }
       list_calls_any_ = true;
-      if (!missing) break;
       if (list_had_begin_) refuse();
-      list_calls_missing_ = true;
+      list_calls_missing_ = list_calls_missing_ || missing;
       break;
     }
     case CallId::glDeleteLists:
@@ -59,7 +62,7 @@ void ReferenceRenderer::track_list_compile(const Call& c) {
       break;
     case CallId::glBegin:
       if (c.args[0].as_enum() > 0xE) break;  // not a primitive mode: GL refuses it
-      if (list_calls_missing_) refuse();
+      if (list_calls_any_) refuse();
       list_had_begin_ = true;
       break;
     default: break;

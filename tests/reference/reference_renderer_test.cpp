@@ -196,12 +196,22 @@ TEST(ReferenceRenderer, ListsSpanningBeginEndAreKeptButTheMesaCrashIsRefused) {
          make_call(CallId::glVertex2f, {1, 1}), make_call(CallId::glVertex2f, {-1, 1}), make_call(CallId::glEnd),
          present()});
   EXPECT_EQ(count(s.frames.at(0), kGreen), 64u);
-  // So may a list that calls an existing list.
+  // A list that calls an existing list and holds a glBegin makes Mesa's
+  // glEndList read past a buffer (AddressSanitizer): refused too ...
+  ReferenceRenderer e;
+  e.execute(window(8, 8));
+  e.execute(make_call(CallId::glNewList, {1, GL_COMPILE}));
+  e.execute(color(0, 1, 0));
+  e.execute(make_call(CallId::glEndList));
+  e.execute(make_call(CallId::glNewList, {2, GL_COMPILE}));
+  e.execute(make_call(CallId::glCallList, {1}));
+  expect_trace_error(e, make_call(CallId::glBegin, {GL_QUADS}), "calls another list");
+  // ... while a list that only calls an existing one is kept.
   Scene t;
   t.run({window(8, 8), make_call(CallId::glNewList, {1, GL_COMPILE}), color(0, 1, 0), make_call(CallId::glEndList),
-         make_call(CallId::glNewList, {2, GL_COMPILE}), make_call(CallId::glCallList, {1}),
-         make_call(CallId::glBegin, {GL_QUADS}), make_call(CallId::glVertex2f, {-1, -1}), make_call(CallId::glEndList),
-         clear_to(0, 0, 0), clear(), make_call(CallId::glCallList, {2}), make_call(CallId::glVertex2f, {1, -1}),
+         make_call(CallId::glNewList, {2, GL_COMPILE}), make_call(CallId::glCallList, {1}), make_call(CallId::glEndList),
+         clear_to(0, 0, 0), clear(), make_call(CallId::glCallList, {2}), make_call(CallId::glBegin, {GL_QUADS}),
+         make_call(CallId::glVertex2f, {-1, -1}), make_call(CallId::glVertex2f, {1, -1}),
          make_call(CallId::glVertex2f, {1, 1}), make_call(CallId::glVertex2f, {-1, 1}), make_call(CallId::glEnd),
          present()});
   EXPECT_EQ(count(t.frames.at(0), kGreen), 64u);
@@ -216,7 +226,7 @@ TEST(ReferenceRenderer, ListsSpanningBeginEndAreKeptButTheMesaCrashIsRefused) {
   expect_trace_error(r, make_call(CallId::glCallList, {9}), "can crash Mesa 22.3");
   r.execute(make_call(CallId::glEnd));
   expect_trace_error(r, make_call(CallId::glCallList, {9}), "can crash Mesa 22.3");
-  EXPECT_NO_THROW(r.execute(make_call(CallId::glCallList, {1})));  // exists: fine
+  expect_trace_error(r, make_call(CallId::glCallList, {1}), "calls another list");  // exists: still refused
   // ... or at a glBegin after the call.
   ReferenceRenderer q;
   q.execute(window(8, 8));
@@ -397,18 +407,6 @@ TEST(ReferenceRenderer, RunawayListsAndHugeCallsAreRefused) {
   r.execute(make_call(CallId::glEnd));
   r.execute(make_call(CallId::glDeleteLists, {2, 1}));
   EXPECT_NO_THROW(r.execute(make_call(CallId::glCallList, {2})));
-  // glEndList between an executed glBegin and glEnd still ends the list in
-  // Mesa: list 3 calls itself twice from then on. (It exists, empty, first:
-  // a list with a glBegin calling a missing list is refused, see above.)
-  r.execute(make_call(CallId::glNewList, {3, GL_COMPILE}));
-  r.execute(make_call(CallId::glEndList));
-  r.execute(make_call(CallId::glNewList, {3, GL_COMPILE_AND_EXECUTE}));
-  r.execute(make_call(CallId::glCallList, {3}));
-  r.execute(make_call(CallId::glCallList, {3}));
-  r.execute(make_call(CallId::glBegin, {GL_TRIANGLES}));
-  r.execute(make_call(CallId::glEndList));
-  r.execute(make_call(CallId::glEnd));
-  expect_trace_error(r, make_call(CallId::glCallList, {3}), "list executions");
   expect_trace_error(r, make_call(CallId::glGenLists, {70000}), "glGenLists 70000");
   EXPECT_NO_THROW(r.execute(make_call(CallId::glGenLists, {256})));
   expect_trace_error(r, make_call(CallId::glDeleteLists, {1, 1 << 30}), "glDeleteLists");
