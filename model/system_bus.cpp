@@ -136,7 +136,7 @@ void SystemBus::grant(int m, const sc_time& now) {
   interleaved_.clear();
   // Masters whose requests arrive while the chunk moves count too.
   const sc_time horizon = now + clock_.cycles(static_cast<double>(chunk_bytes_) / static_cast<double>(p_.width_bytes));
-  if (chunk_bytes_ > p_.burst_bytes)
+  if (chunk_bytes_ > static_cast<uint64_t>(p_.burst_bytes))
     for (size_t o = 0; o < queues_.size(); ++o) {
       if (static_cast<int>(o) == m || queues_[o].requests.empty()) continue;
       const Request& w = queues_[o].requests.front();
