@@ -81,7 +81,7 @@ struct Top {
         setup("setup", gpu, quantum, c.setup,
               c.raster.fill_convention == "top_left" ? FillConvention::TopLeft : FillConvention::BottomLeft),
         raster("raster", gpu, quantum, c.raster, grain),
-        depth("depth", gpu, quantum, c.depth, c.rop.clear_bytes_per_cycle, fb_port(), fb.layout(), grain),
+        depth("depth", gpu, quantum, c.depth, c.rop.clear_bytes_per_cycle, fb_port(), fb.layout()),
         fragment("fragment", gpu, quantum, c.fragment),
         aa("aa", gpu, quantum, c.raster, c.rop.clear_bytes_per_cycle, fb_port(), fb.layout(),
            [this](const std::string& region, uint64_t bytes) {
@@ -89,7 +89,7 @@ struct Top {
              const uint64_t addr = m.map_region(region, bytes);
              return std::pair<uint64_t, uint8_t*>{addr, m.data(addr)};
            }),
-        rop("rop", gpu, quantum, c.rop, fb_port(), fb.layout(), grain),
+        rop("rop", gpu, quantum, c.rop, fb_port(), fb.layout()),
         video("video", c.display, fb_port(), fb, quantum) {
     dp.connect(&doorbell, &commands);
     vertex.connect(&commands, &prims_clip);

@@ -8,8 +8,8 @@
 namespace gfx {
 
 DepthUnit::DepthUnit(sc_core::sc_module_name name, const Clock& clock, sc_time quantum, const DepthParams& p,
-                     double clear_bytes_per_cycle, BusPort& bus, const FrameLayout& fb, const Grain& grain)
-    : PipelineUnit(name, clock, quantum), p_(p), grain_(grain), clear_rate_(clear_bytes_per_cycle), bus_(bus),
+                     double clear_bytes_per_cycle, BusPort& bus, const FrameLayout& fb)
+    : PipelineUnit(name, clock, quantum), p_(p), clear_rate_(clear_bytes_per_cycle), bus_(bus),
       master_(bus.master("depth")), fb_(fb),
       cache_(static_cast<int>(p.tile_w), static_cast<int>(p.tile_h), static_cast<int>(p.cache_tiles)) {
   SC_THREAD(run);

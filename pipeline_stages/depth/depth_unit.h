@@ -24,7 +24,7 @@ class DepthUnit : public PipelineUnit {
  public:
   SC_HAS_PROCESS(DepthUnit);
   DepthUnit(sc_core::sc_module_name name, const Clock& clock, sc_time quantum, const DepthParams& p,
-            double clear_bytes_per_cycle, BusPort& bus, const FrameLayout& fb, const Grain& grain);
+            double clear_bytes_per_cycle, BusPort& bus, const FrameLayout& fb);
   DepthCore& core() { return core_; }
   const TileCache& cache() const { return cache_; }
   const ClearStats& clear_stats() const { return clear_stats_; }
@@ -38,7 +38,6 @@ class DepthUnit : public PipelineUnit {
   void write_back(int64_t tile);
 
   DepthParams p_;
-  Grain grain_;
   double clear_rate_;
   BusPort& bus_;
   int master_;

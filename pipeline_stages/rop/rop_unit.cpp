@@ -5,8 +5,8 @@
 namespace gfx {
 
 RopUnit::RopUnit(sc_core::sc_module_name name, const Clock& clock, sc_time quantum, const RopParams& p, BusPort& bus,
-                 const FrameLayout& fb, const Grain& grain)
-    : PipelineUnit(name, clock, quantum), p_(p), grain_(grain), bus_(bus), master_(bus.master("color")), fb_(fb),
+                 const FrameLayout& fb)
+    : PipelineUnit(name, clock, quantum), p_(p), bus_(bus), master_(bus.master("color")), fb_(fb),
       cache_(static_cast<int>(p.tile_w), static_cast<int>(p.tile_h), static_cast<int>(p.cache_tiles)) {
   SC_THREAD(run);
 }

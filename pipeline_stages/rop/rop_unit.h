@@ -28,7 +28,7 @@ class RopUnit : public PipelineUnit {
  public:
   SC_HAS_PROCESS(RopUnit);
   RopUnit(sc_core::sc_module_name name, const Clock& clock, sc_time quantum, const RopParams& p, BusPort& bus,
-          const FrameLayout& fb, const Grain& grain);
+          const FrameLayout& fb);
 
   // A frame is complete in memory at `done`.
   std::function<void(uint64_t frame, sc_time done)> on_present;
@@ -48,7 +48,6 @@ class RopUnit : public PipelineUnit {
   void flush();
 
   RopParams p_;
-  Grain grain_;
   BusPort& bus_;
   int master_;
   const FrameLayout& fb_;
