@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include "aa/aa_unit.h"
 #include "clip/clip_unit.h"
@@ -253,9 +254,16 @@ RunResult run_timed(const RunOptions& opt, Config& config, Diagnostics& diag) {
   std::vector<bool> was_shown;
   uint64_t scan_index = 0;
   top->video.keep_scanlines = !opt.scanout_dir.empty();
-  top->video.on_refresh = [&](uint64_t refresh, const std::vector<uint8_t>& rgba, const std::vector<uint64_t>& frames) {
+  top->video.on_refresh = [&](uint64_t, const std::vector<uint8_t>& rgba, const std::vector<uint64_t>& frames) {
     const FrameLayout& L = top->fb.layout();
     const sc_time now = sc_core::sc_time_stamp();
+    // One image of the refresh, made when first needed: a torn refresh is
+    // the first showing of several frames.
+    std::optional<Image> image;
+    const auto refresh_image = [&]() -> const Image& {
+      if (!image) image = image_of_rows(L.width, L.height, rgba.data(), static_cast<size_t>(L.width) * 4);
+      return *image;
+    };
     for (uint64_t f : frames) {
       if (f >= was_shown.size()) was_shown.resize(f + 1, false);
       if (was_shown[f]) continue;
@@ -264,14 +272,14 @@ RunResult run_timed(const RunOptions& opt, Config& config, Diagnostics& diag) {
       if (f < timings.size()) timings[f].shown_at_us = us(now);
       if (opt.write_frames && f >= opt.first_frame && f <= opt.last_frame) {
         const std::string file = fmt::format("frames/frame_{:04}.png", f);
-        write_png(opt.out_dir + "/" + file, image_of_rows(L.width, L.height, rgba.data(), static_cast<size_t>(L.width) * 4));
-        for (FrameRecord& rec : r.frames)
-          if (rec.index == f) rec.file = file;
+        write_png(opt.out_dir + "/" + file, refresh_image());
+        // Records are kept in frame order from first_frame.
+        const size_t k = static_cast<size_t>(f - opt.first_frame);
+        if (k < r.frames.size() && r.frames[k].index == f) r.frames[k].file = file;
       }
     }
     if (!opt.scanout_dir.empty())
-      write_png(fmt::format("{}/refresh_{:05}.png", opt.scanout_dir, scan_index++), image_of_rows(L.width, L.height, rgba.data(), static_cast<size_t>(L.width) * 4));
-    (void)refresh;
+      write_png(fmt::format("{}/refresh_{:05}.png", opt.scanout_dir, scan_index++), refresh_image());
   };
   top->video.done = [&] {
     if (shown > last_wanted) return true;  // --frames: the last wanted frame is on screen
