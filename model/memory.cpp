@@ -56,9 +56,6 @@ uint64_t Memory::region_base(const std::string& region) const {
 sc_time Memory::transfer(const MemAccess& a, uint64_t offset, uint64_t bytes, bool write,
                          const std::vector<uint64_t>& interleaved) {
   (write ? stats_.bytes_written : stats_.bytes_read) += bytes;
-  const uint64_t row_bytes = static_cast<uint64_t>(p_.row_bytes);
-  const uint64_t banks = static_cast<uint64_t>(p_.banks);
-  const bool fast = row_shift_ >= 0 && bank_bits_ >= 0 && burst_shift_ >= 0;
   uint64_t misses = 0, bursts = 0;
   // Walk the (possibly strided) access segment by segment, burst by burst.
   uint64_t seg = offset / a.row_bytes, in_seg = offset % a.row_bytes;
@@ -69,11 +66,10 @@ sc_time Memory::transfer(const MemAccess& a, uint64_t offset, uint64_t bytes, bo
     left -= seg_left;
     in_seg += seg_left;
     while (seg_left > 0) {
-      const uint64_t burst_end = fast ? ((addr >> burst_shift_) + 1) << burst_shift_ : (addr / burst_bytes_ + 1) * burst_bytes_;
+      const uint64_t burst_end =
+          burst_shift_ >= 0 ? ((addr >> burst_shift_) + 1) << burst_shift_ : (addr / burst_bytes_ + 1) * burst_bytes_;
       const uint64_t n = std::min(seg_left, burst_end - addr);
-      const uint64_t row_index = fast ? addr >> row_shift_ : addr / row_bytes;
-      const uint64_t bank = fast ? row_index & (banks - 1) : row_index % banks;
-      const int64_t row = static_cast<int64_t>(fast ? row_index >> bank_bits_ : row_index / banks);
+      const auto [bank, row] = bank_row(addr);
       ++bursts;
       if (open_row_[bank] != row) {
         ++misses;
@@ -97,9 +93,8 @@ sc_time Memory::transfer(const MemAccess& a, uint64_t offset, uint64_t bytes, bo
 }
 
 void Memory::open_row(uint64_t addr) {
-  const uint64_t row_index = addr / static_cast<uint64_t>(p_.row_bytes);
-  const uint64_t banks = static_cast<uint64_t>(p_.banks);
-  open_row_[row_index % banks] = static_cast<int64_t>(row_index / banks);
+  const auto [bank, row] = bank_row(addr);
+  open_row_[bank] = row;
 }
 
 }  // namespace gfx

@@ -16,6 +16,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/timing.h"
@@ -54,6 +55,17 @@ class Memory {
   const Clock& clock() const { return clock_; }
 
  private:
+  // The bank of `addr` and its row in that bank: shifts when row_bytes and
+  // banks are powers of two (the common case), divisions otherwise.
+  std::pair<uint64_t, int64_t> bank_row(uint64_t addr) const {
+    if (row_shift_ >= 0 && bank_bits_ >= 0) {
+      const uint64_t index = addr >> row_shift_;
+      return {index & ((uint64_t{1} << bank_bits_) - 1), static_cast<int64_t>(index >> bank_bits_)};
+    }
+    const uint64_t index = addr / static_cast<uint64_t>(p_.row_bytes);
+    const uint64_t banks = static_cast<uint64_t>(p_.banks);
+    return {index % banks, static_cast<int64_t>(index / banks)};
+  }
   void open_row(uint64_t addr);
   std::string name_;
   MemoryParams p_;
@@ -74,7 +86,7 @@ class Memory {
   uint64_t next_base_ = 0;
   std::vector<int64_t> open_row_;
   // log2 of row_bytes, banks and burst_bytes when they are powers of two
-  // (the common case, and the fast path), else -1.
+  // (the common case, and the fast path), else -1 (each on its own).
   int row_shift_, bank_bits_, burst_shift_;
   MemoryStats stats_;
 };

@@ -134,9 +134,9 @@ void SystemBus::grant(int m, const sc_time& now) {
   // burst between this chunk's bursts at detailed fidelity, closing rows:
   // the memory opens their rows between bursts so row misses come out alike.
   interleaved_.clear();
-  // Masters whose requests arrive while the chunk moves count too.
-  const sc_time horizon = now + clock_.cycles(static_cast<double>(chunk_bytes_) / static_cast<double>(p_.width_bytes));
-  if (chunk_bytes_ > static_cast<uint64_t>(p_.burst_bytes))
+  if (chunk_bytes_ > static_cast<uint64_t>(p_.burst_bytes)) {
+    // Masters whose requests arrive while the chunk moves count too.
+    const sc_time horizon = now + clock_.cycles(static_cast<double>(chunk_bytes_) / static_cast<double>(p_.width_bytes));
     for (size_t o = 0; o < queues_.size(); ++o) {
       if (static_cast<int>(o) == m || queues_[o].requests.empty()) continue;
       const Request& w = queues_[o].requests.front();
@@ -144,6 +144,7 @@ void SystemBus::grant(int m, const sc_time& now) {
       const MemAccess& x = w.accesses[w.current];
       interleaved_.push_back(x.addr + (w.offset / x.row_bytes) * x.pitch + w.offset % x.row_bytes);
     }
+  }
   uint64_t bytes = 0;
   sc_time mem;
   while (bytes < chunk_bytes_ && r.current < r.accesses.size()) {

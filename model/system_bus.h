@@ -12,9 +12,9 @@
 // approx fidelity the rows the other waiting masters' bursts would have
 // opened between the chunk's bursts are opened too (Memory::transfer), so
 // contention costs the row misses it costs at detailed fidelity.
-// Reads block the master until the data has arrived (memory latency
-// included); writes are posted into a per-master write buffer and block
-// only when it is full. Requests issued in the same SystemC time step
+// A read's data arrives after its last chunk plus the memory latency; the
+// master waits for it at once (read) or later (read_async); writes are
+// posted into a per-master write buffer and block only when it is full. Requests issued in the same SystemC time step
 // after the arbiter decided are served next: at most one chunk of
 // ordering error.
 #pragma once
