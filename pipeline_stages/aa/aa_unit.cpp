@@ -227,9 +227,7 @@ void AaUnit::line_pass(const AaStats& s, bool horizontal) {
   auto next = issue(0);
   for (int b = 0; b < bands; ++b) {
     const int v0 = b * kBandLines, v1 = std::min(lines, v0 + kBandLines);
-    sc_time ready = local_time();
-    for (const auto& r : next) ready = std::max(ready, BusPort::complete(*r));
-    stall_until(ready);
+    stall_until(BusPort::complete(next, local_time()));
     if (b + 1 < bands) next = issue(b + 1);
     work(compute / bands);
     if (horizontal) {

@@ -16,6 +16,7 @@
 
 #include <systemc>
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -252,6 +253,12 @@ class BusPort {
   static sc_time complete(PendingRead& r) {
     if (!r.granted || r.finish > sc_core::sc_time_stamp()) sc_core::wait(r.arrived);
     return r.finish;
+  }
+  // Blocks until all of `reads` have arrived; returns the last arrival, or
+  // `at` when that is later.
+  static sc_time complete(const std::vector<std::shared_ptr<PendingRead>>& reads, sc_time at) {
+    for (const auto& r : reads) at = std::max(at, complete(*r));
+    return at;
   }
   // Blocking read issued at `at` (>= SystemC's time): returns when the data
   // has arrived, with that time. Several accesses make one request.

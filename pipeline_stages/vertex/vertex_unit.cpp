@@ -62,9 +62,7 @@ VertexUnit::InFlight VertexUnit::issue_batch(const DrawWork& d, uint32_t from, u
 void VertexUnit::fetch_batch(const DrawWork& d, uint32_t from, uint32_t to) {
   InFlight cur = next_.to == to ? std::move(next_) : issue_batch(d, from, to, local_time());
   next_ = InFlight{};
-  sc_time ready = local_time();
-  for (const auto& r : cur.reads) ready = std::max(ready, BusPort::complete(*r));
-  stall_until(ready);
+  stall_until(BusPort::complete(cur.reads, local_time()));
   // Double buffering: the next batch's reads go out as this one's shading
   // starts, so their latency hides behind it.
   const uint32_t batch = static_cast<uint32_t>(p_.batch_vertices);
