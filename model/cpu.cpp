@@ -117,6 +117,7 @@ void CpuUnit::resize(int width, int height) {
     sync_pending_ = true;
     send(std::move(s), kHeaderBytes);
     while (sync_pending_) sc_core::wait(synced_event_);
+    fb_.wait_displayed();
     resume_after_wait();
   }
   fb_.configure(width, height);

@@ -1,5 +1,7 @@
 #include "frame_buffer.h"
 
+#include <algorithm>
+
 namespace gfx {
 
 FrameBuffer::FrameBuffer(sc_core::sc_module_name name, Memory& memory, bool vsync)
@@ -8,6 +10,7 @@ FrameBuffer::FrameBuffer(sc_core::sc_module_name name, Memory& memory, bool vsyn
 }
 
 void FrameBuffer::configure(int width, int height) {
+  ++layout_.generation;
   layout_.width = width;
   layout_.height = height;
   layout_.pitch = static_cast<uint64_t>(width) * 4;
@@ -28,6 +31,7 @@ void FrameBuffer::request_swap(uint64_t frame, sc_time done) {
   pending_ = true;
   pending_frame_ = frame;
   pending_done_ = done;
+  requested_frames_ = frame + 1;
   request_event_.notify(sc_core::SC_ZERO_TIME);
 }
 
@@ -38,6 +42,15 @@ void FrameBuffer::vblank(sc_time at) {
 
 void FrameBuffer::wait_swapped(uint64_t frame) {
   while (swapped_frames_ <= frame) sc_core::wait(swapped_event_);
+}
+
+void FrameBuffer::refreshed(const std::vector<uint64_t>& frames) {
+  for (uint64_t f : frames) displayed_frames_ = std::max(displayed_frames_, f + 1);
+  refreshed_event_.notify(sc_core::SC_ZERO_TIME);
+}
+
+void FrameBuffer::wait_displayed() {
+  while (displayed_frames_ < requested_frames_) sc_core::wait(refreshed_event_);
 }
 
 sc_time FrameBuffer::swapped_at(uint64_t frame) const {

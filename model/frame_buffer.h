@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "common/frame_layout.h"
 #include "common/params.h"
@@ -36,6 +37,12 @@ class FrameBuffer : public sc_core::sc_module {
   void wait_swapped(uint64_t frame);
   // The video controller's vertical blanking starts at `at` (now or later).
   void vblank(sc_time at);
+  // The video controller finished a refresh that showed `frames`.
+  void refreshed(const std::vector<uint64_t>& frames);
+  // Blocks the caller until the last frame whose swap was requested has
+  // been on screen: a mode change (new window size) waits for it, as a
+  // driver waits for the last flip before it re-programs the display.
+  void wait_displayed();
   // Time `frame` became the front buffer (valid once swapped).
   sc_time swapped_at(uint64_t frame) const;
   uint64_t swaps() const { return swaps_; }
@@ -52,7 +59,9 @@ class FrameBuffer : public sc_core::sc_module {
   uint64_t pending_frame_ = 0;
   sc_time pending_done_;
   sc_time next_vblank_ = sc_core::sc_max_time();
-  sc_core::sc_event request_event_, vblank_event_, swapped_event_;
+  sc_core::sc_event request_event_, vblank_event_, swapped_event_, refreshed_event_;
+  uint64_t requested_frames_ = 0;  // frames [0, requested_frames_) asked to swap
+  uint64_t displayed_frames_ = 0;  // frames [0, displayed_frames_) shown or replaced
   uint64_t swapped_frames_ = 0;  // frames [0, swapped_frames_) are swapped
   std::vector<sc_time> swap_times_;
   uint64_t swaps_ = 0;

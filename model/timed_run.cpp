@@ -255,7 +255,8 @@ RunResult run_timed(const RunOptions& opt, Config& config, Diagnostics& diag) {
   uint64_t scan_index = 0;
   top->video.keep_scanlines = !opt.scanout_dir.empty();
   top->video.on_refresh = [&](uint64_t, const std::vector<uint8_t>& rgba, const std::vector<uint64_t>& frames) {
-    const FrameLayout& L = top->fb.layout();
+    // The refresh's own size: the window may have changed since it began.
+    const VideoTimings& L = top->video.timings();
     const sc_time now = sc_core::sc_time_stamp();
     // One image of the refresh, made when first needed: a torn refresh is
     // the first showing of several frames.

@@ -48,7 +48,10 @@ void VideoController::scan() {
 }
 
 void VideoController::refresh(uint64_t r) {
-  const FrameLayout& L = fb_.layout();
+  // A copy: the CPU may re-map the frame buffer (a window that changes size)
+  // while this refresh waits for the bus. The refresh keeps the geometry it
+  // started with; what it would read after a re-map is shown black.
+  const FrameLayout L = fb_.layout();
   const VideoTimings& T = timings_;
   const uint64_t refresh_start = next_refresh_ps_;
   const uint64_t line_bytes = static_cast<uint64_t>(L.width) * 4;
@@ -89,10 +92,14 @@ void VideoController::refresh(uint64_t r) {
       }
       // What the front buffer holds now is what reaches the display.
       const FrameLayout& now = fb_.layout();
-      std::memcpy(image_.data() + static_cast<uint64_t>(y) * line_bytes + off,
-                  now.front_data() + static_cast<uint64_t>(y) * now.pitch + off, bytes);
-      const uint64_t f = now.frame_in[1 - now.back];
-      if (f != UINT64_MAX && std::find(frames.begin(), frames.end(), f) == frames.end()) frames.push_back(f);
+      uint8_t* dst = image_.data() + static_cast<uint64_t>(y) * line_bytes + off;
+      if (now.generation == L.generation) {
+        std::memcpy(dst, now.front_data() + static_cast<uint64_t>(y) * now.pitch + off, bytes);
+        const uint64_t f = now.frame_in[1 - now.back];
+        if (f != UINT64_MAX && std::find(frames.begin(), frames.end(), f) == frames.end()) frames.push_back(f);
+      } else {
+        std::memset(dst, 0, bytes);
+      }
       chunks.push_back(c);
     }
     ++stats_.lines;
@@ -116,6 +123,7 @@ void VideoController::refresh(uint64_t r) {
   if (local_time() > now) sc_core::wait(local_time() - now);
   fb_.vblank(sc_core::sc_time_stamp());
   ++stats_.refreshes;
+  fb_.refreshed(frames);
   if (on_refresh) on_refresh(r, image_, frames);
 }
 

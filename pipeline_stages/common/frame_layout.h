@@ -19,6 +19,9 @@ struct FrameLayout {
   uint8_t* depth_data = nullptr;
   int back = 0;  // index of the back buffer; 1 - back is the front
   uint64_t frame_in[2] = {UINT64_MAX, UINT64_MAX};  // frame each buffer holds
+  // Counts configure() calls: a reader that spans simulated time (the video
+  // controller's refresh) sees the buffers re-mapped under it when it changes.
+  uint64_t generation = 0;
 
   bool valid() const { return width > 0; }
   ColorSurface back_color() const { return {width, height, pitch, color_data[back]}; }

@@ -180,6 +180,40 @@ TEST(Scanout, VsyncOnNeverTears) {
   }
 }
 
+// A window that changes size during a trace (glretrace grows its drawable at
+// a larger glViewport; gfxsim's apitrace reader emits a new `window`): the
+// frame buffer is re-mapped while the video controller may be mid-refresh.
+// Every frame must reach the screen at its own size, equal to the functional
+// path's, at both fidelities and with vsync on and off.
+TEST(Scanout, WindowThatGrowsAndShrinksShowsEveryFrameAtItsSize) {
+  TempDir dir("resize");
+  std::string t = "gfxtrace 1\n";
+  const int sizes[][2] = {{64, 48}, {64, 96}, {64, 96}, {200, 150}, {32, 20}, {300, 40}};
+  for (size_t f = 0; f < std::size(sizes); ++f) {
+    const int w = sizes[f][0], h = sizes[f][1];
+    t += fmt::format("window {} {}\nglViewport 0 0 {} {}\nglScissor 0 0 {} {}\n", w, h, w, h, w, h);
+    t += fmt::format("glClearColor {} 0.5 0 1\nglClear GL_COLOR_BUFFER_BIT\n", 0.1 * static_cast<double>(f));
+    t += "glBegin GL_TRIANGLES\nglColor3f 1 1 1\nglVertex2f -1 -1\nglVertex2f 1 -1\nglVertex2f 0 1\nglEnd\npresent\n";
+  }
+  write_file(dir / "t.gtr", t);
+  const auto func = run_report(dir / "t.gtr", dir / "func", sets({"sim.mode=functional"}));
+  for (const std::string extra : {"", " --set display.vsync=false", " --set sim.fidelity=detailed"}) {
+    const auto j = run_report(dir / "t.gtr", dir / "timed", extra);
+    ASSERT_EQ(j["frames"].size(), std::size(sizes)) << extra;
+    for (size_t f = 0; f < std::size(sizes); ++f) {
+      const auto& fr = j["frames"][f];
+      ASSERT_TRUE(fr["file"].is_string()) << "frame " << f << " never shown" << extra;
+      const Image img = read_png((dir / "timed" / fr["file"].get<std::string>()).string());
+      EXPECT_EQ(img.width, static_cast<uint32_t>(sizes[f][0])) << "frame " << f << extra;
+      EXPECT_EQ(img.height, static_cast<uint32_t>(sizes[f][1])) << "frame " << f << extra;
+      // Without vsync a frame's first showing may be torn (tested above).
+      if (extra.find("vsync") != std::string::npos) continue;
+      const Image ref = read_png((dir / "func" / func["frames"][f]["file"].get<std::string>()).string());
+      EXPECT_TRUE(img == ref) << "frame " << f << " differs from the functional path" << extra;
+    }
+  }
+}
+
 TEST(Config, DumpListsTheKeysIssue4Requires) {
   const Result r = gfxsim("config dump");
   ASSERT_EQ(r.status, 0) << r.output;
