@@ -1,5 +1,7 @@
 #include "cpu.h"
 
+#include "run.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -20,7 +22,7 @@ CpuUnit::CpuUnit(sc_core::sc_module_name name, const Clock& clock, sc_time quant
                  const MemoryParams& mp, BusPort& bus, Memory& memory, FrameBuffer& fb,
                  std::unique_ptr<trace::TraceReader> reader, Diagnostics& diag, WorkFifo& out)
     : TimedUnit(name, clock, quantum), p_(p), bus_(bus), master_(bus.master("cpu")), memory_(memory), fb_(fb),
-      reader_(std::move(reader)), out_(out), fe_(*this, diag, reader_->path(), reader_->format()) {
+      reader_(std::move(reader)), diag_(diag), out_(out), fe_(*this, diag, reader_->path(), reader_->format()) {
   ring_size_ = static_cast<uint64_t>(mp.ring_kib) * 1024;
   heap_size_ = static_cast<uint64_t>(mp.vertex_heap_kib) * 1024;
   ring_base_ = memory_.map_region("command_ring", ring_size_);
@@ -32,6 +34,7 @@ void CpuUnit::run() {
   trace::Call call;
   try {
     while (reader_->next(call)) {
+      if (call.id == trace::CallId::window) report_inferred(*reader_, diag_);
       ++stats_.calls;
       work(p_.cycles_per_call);
       fe_.execute(call);

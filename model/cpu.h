@@ -71,6 +71,7 @@ class CpuUnit : public TimedUnit, public PipelineSink {
   Memory& memory_;
   FrameBuffer& fb_;
   std::unique_ptr<trace::TraceReader> reader_;
+  Diagnostics& diag_;
   WorkFifo& out_;
   GlFrontEnd fe_;
   uint64_t ring_base_, ring_size_, ring_pos_ = 0;

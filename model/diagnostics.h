@@ -26,16 +26,21 @@ class Diagnostics {
   void gl_error(const std::string& what, const std::string& where);
   // Something that changes the image and is not modelled, e.g. "glFogf".
   void unmodelled(const std::string& what, const std::string& where);
+  // Something the replay inferred that the trace did not say (e.g. the
+  // window size of a trace without a make-current).
+  void inferred(const std::string& what, const std::string& where);
 
   const std::map<std::string, Entry>& gl_errors() const { return gl_errors_; }
   const std::map<std::string, Entry>& unmodelled() const { return unmodelled_; }
+  const std::map<std::string, Entry>& inferred() const { return inferred_; }
 
  private:
-  void note(std::map<std::string, Entry>& m, const char* kind, const std::string& what,
+  void note(std::map<std::string, Entry>& m, const char* level, const char* kind, const std::string& what,
             const std::string& where);
   std::ostream* out_;
   std::map<std::string, Entry> gl_errors_;
   std::map<std::string, Entry> unmodelled_;
+  std::map<std::string, Entry> inferred_;
 };
 
 }  // namespace gfx

@@ -66,6 +66,7 @@ RunResult run_functional(const RunOptions& opt, Config& config, Diagnostics& dia
   trace::Call call;
   try {
     while (reader->next(call)) {
+      if (call.id == trace::CallId::window) report_inferred(*reader, diag);
       fe.execute(call);
       progress.update(pipeline.frames(), reader->bytes_consumed(), r.trace_bytes);
     }

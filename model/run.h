@@ -121,6 +121,11 @@ Image image_of_rows(int width, int height, const uint8_t* rows, size_t pitch);
 
 // Throws trace::TraceError when the trace cannot be opened at all; a trace
 // error later is returned in RunResult::error after the frames before it.
+// Passes what the reader inferred (e.g. a window) to the diagnostics, once each.
+inline void report_inferred(const trace::TraceReader& reader, Diagnostics& diag) {
+  for (const trace::TraceReader::Note& n : reader.notes()) diag.inferred(n.what, n.where);
+}
+
 RunResult run_functional(const RunOptions& options, Config& config, Diagnostics& diag);
 // The SystemC model: cycles, bandwidth, contention and scan-out. Frames are
 // what the video controller showed. One per process (SystemC elaborates once).

@@ -153,9 +153,10 @@ ArgKind kind_of_letter(char letter) {
 std::optional<size_t> list_length(CallId id, uint32_t pname) {
   const std::string_view name = call_info(id).name;
   const auto is = [&](std::string_view prefix) { return name.substr(0, prefix.size()) == prefix; };
-  const std::string_view p = enum_name(pname);
+  // By value, so that an alias listed first in gl_enums.def cannot hide a name.
   const auto one_of = [&](std::initializer_list<std::string_view> names) {
-    for (auto n : names) if (p == n) return true;
+    for (auto n : names)
+      if (enum_from_name(n) == pname) return true;
     return false;
   };
   if (is("glLight") && !is("glLightModel")) {
@@ -166,7 +167,7 @@ std::optional<size_t> list_length(CallId id, uint32_t pname) {
     return std::nullopt;
   }
   if (is("glLightModel")) {
-    if (p == "GL_LIGHT_MODEL_AMBIENT") return 4;
+    if (one_of({"GL_LIGHT_MODEL_AMBIENT"})) return 4;
     if (one_of({"GL_LIGHT_MODEL_LOCAL_VIEWER", "GL_LIGHT_MODEL_TWO_SIDE",
                 "GL_LIGHT_MODEL_COLOR_CONTROL"})) return 1;
     return std::nullopt;
@@ -174,18 +175,46 @@ std::optional<size_t> list_length(CallId id, uint32_t pname) {
   if (is("glMaterial")) {
     if (one_of({"GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_EMISSION",
                 "GL_AMBIENT_AND_DIFFUSE"})) return 4;
-    if (p == "GL_SHININESS") return 1;
-    if (p == "GL_COLOR_INDEXES") return 3;
+    if (one_of({"GL_SHININESS"})) return 1;
+    if (one_of({"GL_COLOR_INDEXES"})) return 3;
     return std::nullopt;
   }
   if (is("glTexEnv")) {
-    if (p == "GL_TEXTURE_ENV_COLOR") return 4;
-    if (p == "GL_TEXTURE_ENV_MODE") return 1;
+    if (one_of({"GL_TEXTURE_ENV_COLOR"})) return 4;
+    if (one_of({"GL_TEXTURE_ENV_MODE", "GL_COMBINE_RGB", "GL_COMBINE_ALPHA", "GL_SOURCE0_RGB", "GL_SOURCE1_RGB",
+                "GL_SOURCE2_RGB", "GL_SOURCE0_ALPHA", "GL_SOURCE1_ALPHA", "GL_SOURCE2_ALPHA", "GL_OPERAND0_RGB",
+                "GL_OPERAND1_RGB", "GL_OPERAND2_RGB", "GL_OPERAND0_ALPHA", "GL_OPERAND1_ALPHA",
+                "GL_OPERAND2_ALPHA", "GL_RGB_SCALE", "GL_ALPHA_SCALE", "GL_TEXTURE_LOD_BIAS",
+                "GL_COORD_REPLACE"}))
+      return 1;
     return std::nullopt;
   }
   if (is("glFog")) {
-    if (p == "GL_FOG_COLOR") return 4;
-    if (one_of({"GL_FOG_MODE", "GL_FOG_DENSITY", "GL_FOG_START", "GL_FOG_END", "GL_FOG_INDEX"}))
+    if (one_of({"GL_FOG_COLOR"})) return 4;
+    if (one_of({"GL_FOG_MODE", "GL_FOG_DENSITY", "GL_FOG_START", "GL_FOG_END", "GL_FOG_INDEX",
+                "GL_FOG_COORDINATE_SOURCE"}))
+      return 1;
+    return std::nullopt;
+  }
+  if (is("glTexParameter")) {
+    if (one_of({"GL_TEXTURE_BORDER_COLOR"})) return 4;
+    if (one_of({"GL_TEXTURE_MIN_FILTER", "GL_TEXTURE_MAG_FILTER", "GL_TEXTURE_WRAP_S", "GL_TEXTURE_WRAP_T",
+                "GL_TEXTURE_WRAP_R", "GL_TEXTURE_PRIORITY", "GL_TEXTURE_MIN_LOD", "GL_TEXTURE_MAX_LOD",
+                "GL_TEXTURE_BASE_LEVEL", "GL_TEXTURE_MAX_LEVEL", "GL_TEXTURE_LOD_BIAS", "GL_GENERATE_MIPMAP",
+                "GL_TEXTURE_MAX_ANISOTROPY_EXT", "GL_DEPTH_TEXTURE_MODE", "GL_TEXTURE_COMPARE_MODE",
+                "GL_TEXTURE_COMPARE_FUNC"}))
+      return 1;
+    return std::nullopt;
+  }
+  if (is("glTexGen")) {
+    if (one_of({"GL_OBJECT_PLANE", "GL_EYE_PLANE"})) return 4;
+    if (one_of({"GL_TEXTURE_GEN_MODE"})) return 1;
+    return std::nullopt;
+  }
+  if (is("glPointParameter")) {
+    if (one_of({"GL_POINT_DISTANCE_ATTENUATION"})) return 3;
+    if (one_of({"GL_POINT_SIZE_MIN", "GL_POINT_SIZE_MAX", "GL_POINT_FADE_THRESHOLD_SIZE",
+                "GL_POINT_SPRITE_COORD_ORIGIN"}))
       return 1;
     return std::nullopt;
   }

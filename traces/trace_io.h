@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "call.h"
 
@@ -33,6 +34,13 @@ class TraceReader {
   // Bytes of the file consumed so far and its size (for progress lines).
   virtual uint64_t bytes_consumed() const = 0;
   virtual uint64_t file_size() const = 0;
+  // What the reader inferred and the user should know, e.g. a window size
+  // no call of the trace gave. Stable texts: a consumer may ask repeatedly.
+  struct Note {
+    std::string where;  // "FILE: offset N"
+    std::string what;
+  };
+  virtual std::vector<Note> notes() const { return {}; }
 };
 
 // Opens a trace of any supported form, told apart by its first bytes, not

@@ -176,7 +176,9 @@ nlohmann::json build_report(const RunResult& r, Config& config, const Diagnostic
   j["front_end"] = {{"calls", fe.calls}, {"draws", fe.draws}, {"immediate_vertices", fe.immediate_vertices},
                     {"array_vertices", fe.array_vertices}, {"list_calls", fe.list_calls},
                     {"data_bytes", fe.data_bytes}, {"state_snapshots", fe.state_snapshots}};
-  j["diagnostics"] = {{"gl_errors", diag_json(diag.gl_errors())}, {"unmodelled", diag_json(diag.unmodelled())}};
+  j["diagnostics"] = {{"gl_errors", diag_json(diag.gl_errors())},
+                      {"unmodelled", diag_json(diag.unmodelled())},
+                      {"inferred", diag_json(diag.inferred())}};
   if (r.timing) add_timing(j, *r.timing);
   if (!r.error.empty()) j["error"] = r.error;
   return j;
@@ -224,9 +226,11 @@ std::string report_text(const nlohmann::json& j) {
   out += "\ndropped primitives\n";
   for (const auto& [k, v] : j["dropped_primitives"].items()) out += fmt::format("  {:<16} {}\n", k, v.get<uint64_t>());
   const auto& d = j["diagnostics"];
-  for (const char* kind : {"gl_errors", "unmodelled"}) {
-    if (d[kind].empty()) continue;
-    out += fmt::format("\n{}\n", kind == std::string("gl_errors") ? "GL errors (calls ignored)" : "not modelled");
+  const std::pair<const char*, const char*> kinds[] = {
+      {"gl_errors", "GL errors (calls ignored)"}, {"unmodelled", "not modelled"}, {"inferred", "inferred"}};
+  for (const auto& [kind, title] : kinds) {
+    if (!d.contains(kind) || d[kind].empty()) continue;
+    out += fmt::format("\n{}\n", title);
     for (const auto& [what, e] : d[kind].items())
       out += fmt::format("  {:>8}x  {}  (first at {})\n", e["count"].get<uint64_t>(), what,
                          e["first_at"].get<std::string>());

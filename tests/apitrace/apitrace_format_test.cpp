@@ -217,8 +217,10 @@ TEST(ApitraceFormat, CallsBeforeABreakAreYielded) {
   b.byte(0x42);
   const ReadResult res = read_all(write_temp(b.file_bytes()));
   EXPECT_THAT(res.error, HasSubstr("unknown event type 66"));
-  ASSERT_EQ(res.calls.size(), 2u);
-  EXPECT_EQ(res.calls[1].id, CallId::present);
+  // The swap before any make-current gets glretrace's default window.
+  ASSERT_EQ(res.calls.size(), 3u);
+  EXPECT_EQ(res.calls[1], make_call(CallId::window, {32, 32}));
+  EXPECT_EQ(res.calls[2].id, CallId::present);
 }
 
 TEST(ApitraceFormat, DeepNestingIsAnErrorNotACrash) {

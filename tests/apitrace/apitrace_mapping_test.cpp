@@ -29,12 +29,14 @@ TEST(ApitraceMapping, VectorFormsGiveTheirElements) {
   b.call("glNormal3bv", {Arr({I(-128), I(0), I(127)})});
   b.call("glRectfv", {Arr({F(-1), F(-2)}), Arr({F(3), F(4)})});
   const ReadResult r = read_built(b);
-  ASSERT_EQ(r.calls.size(), 4u);
+  ASSERT_EQ(r.calls.size(), 5u);
   EXPECT_EQ(r.calls[0], make_call(CallId::glVertex3fv, {1, 2, 3}));
   EXPECT_EQ(r.calls[1], make_call(CallId::glColor4ubv, {255, 128, 0, 7}));
   EXPECT_EQ(r.calls[1][0].kind, ArgKind::UByte);
   EXPECT_EQ(r.calls[2], make_call(CallId::glNormal3bv, {-128, 0, 127}));
-  EXPECT_EQ(r.calls[3], make_call(CallId::glRectfv, {-1, -2, 3, 4}));
+  // The first drawing call without a make-current gets glretrace's default window.
+  EXPECT_EQ(r.calls[3], make_call(CallId::window, {32, 32}));
+  EXPECT_EQ(r.calls[4], make_call(CallId::glRectfv, {-1, -2, 3, 4}));
 }
 
 TEST(ApitraceMapping, ListsTakeTheLengthTheirPnameNeeds) {
@@ -96,13 +98,14 @@ TEST(ApitraceMapping, BlobsBecomeDataBlocks) {
   ApitraceReader reader(write_temp(b.file_bytes()));
   const ReadResult r = read_all(reader);
   ASSERT_EQ(r.error, "");
-  ASSERT_EQ(r.calls.size(), 5u);
+  ASSERT_EQ(r.calls.size(), 6u);
   EXPECT_EQ(r.calls[0], make_data(1, ElemType::F32, verts, sizeof verts));
   Call vp = make_call(CallId::glVertexPointer, {3, kGL_FLOAT, 0, 1});
   EXPECT_EQ(r.calls[1], vp);
-  EXPECT_EQ(r.calls[2], make_data(2, ElemType::U16, idx, sizeof idx));
-  EXPECT_EQ(r.calls[3], make_call(CallId::glDrawElements, {kGL_TRIANGLES, 3, kGL_UNSIGNED_SHORT, 2}));
-  EXPECT_TRUE(r.calls[4][8].ref.is_null());
+  EXPECT_EQ(r.calls[2], make_call(CallId::window, {32, 32}));  // no make-current: the default window
+  EXPECT_EQ(r.calls[3], make_data(2, ElemType::U16, idx, sizeof idx));
+  EXPECT_EQ(r.calls[4], make_call(CallId::glDrawElements, {kGL_TRIANGLES, 3, kGL_UNSIGNED_SHORT, 2}));
+  EXPECT_TRUE(r.calls[5][8].ref.is_null());
   EXPECT_EQ(reader.data_blocks(), 2u);
   EXPECT_EQ(reader.data_bytes(), sizeof verts + sizeof idx);
   EXPECT_EQ(reader.fake_calls(), 1u);
@@ -148,16 +151,16 @@ TEST(ApitraceMapping, QueriesAreDroppedOthersUnmodelled) {
   b.call("glGetError", {}, false, &ret);
   b.call("glGetIntegerv", {E(0x0BA2), Arr({I(0), I(0), I(300), I(300)})});
   b.call("glGetError", {}, false, &ret);
-  b.call("glBindBuffer", {E(0x8892), I(1)});
+  b.call("glColorTableParameteri", {E(0x80D0), E(0x80D6), I(1)});  // the imaging subset: not in calls.def
   b.call("glFogf", {E(0x0B62), F(0.5f)});  // in calls.def: kept for the consumer to judge
   ApitraceReader reader(write_temp(b.file_bytes()));
   const ReadResult r = read_all(reader);
   ASSERT_EQ(r.calls.size(), 2u);
   EXPECT_EQ(r.calls[0].id, CallId::unmodelled);
-  EXPECT_EQ(name_of(r.calls[0]), "glBindBuffer");
+  EXPECT_EQ(name_of(r.calls[0]), "glColorTableParameteri");
   EXPECT_EQ(r.calls[1], make_call(CallId::glFogf, {0x0B62, 0.5}));
   EXPECT_EQ(reader.dropped_by_name(), (NameCounts{{"glGetError", 2}, {"glGetIntegerv", 1}, {"glXChooseVisual", 1}}));
-  EXPECT_EQ(reader.unmodelled_by_name(), (NameCounts{{"glBindBuffer", 1}}));
+  EXPECT_EQ(reader.unmodelled_by_name(), (NameCounts{{"glColorTableParameteri", 1}}));
   EXPECT_EQ(reader.calls_by_name().size(), 5u);
   EXPECT_EQ(reader.apitrace_calls(), 6u);
 }
@@ -259,6 +262,103 @@ TEST(ApitraceWindow, HeldCallsAreYieldedBeforeAnError) {
   const ReadResult r = read_all(write_temp(b.file_bytes()));
   EXPECT_THAT(r.error, ::testing::HasSubstr("unknown event type 9"));
   EXPECT_EQ(shape(r.calls), (std::vector<std::string>{"window 32x32", "glClear"}));
+}
+
+}  // namespace
+}  // namespace gfx::trace::testing
+
+// --- extension aliases, output buffers, shaders, traces cut from the middle -
+
+namespace gfx::trace::testing {
+namespace {
+
+TEST(ApitraceMapping, PromotedExtensionNamesAreTheCoreCalls) {
+  TraceBuilder b;
+  b.call("glActiveTextureARB", {E(0x84C1)});
+  b.call("glMultiTexCoord2fARB", {E(0x84C1), F(0.25f), F(0.5f)});
+  b.call("glBlendEquationEXT", {E(0x8006)});
+  b.call("glTexGendv", {E(0x2000), E(0x2501), Arr({D(1), D(2), D(3), D(4)})});
+  b.call("glPolygonOffsetEXT", {F(1), F(0.001f)});  // its bias means something else: not an alias
+  ApitraceReader reader(write_temp(b.file_bytes()));
+  const ReadResult r = read_all(reader);
+  ASSERT_EQ(r.calls.size(), 5u);
+  EXPECT_EQ(r.calls[0], make_call(CallId::glActiveTexture, {0x84C1}));
+  EXPECT_EQ(r.calls[1], make_call(CallId::glMultiTexCoord2f, {0x84C1, 0.25, 0.5}));
+  EXPECT_EQ(r.calls[2], make_call(CallId::glBlendEquation, {0x8006}));
+  EXPECT_EQ(r.calls[3], make_call(CallId::glTexGenfv, {0x2000, 0x2501, 1, 2, 3, 4}));
+  EXPECT_EQ(r.calls[4].id, CallId::unmodelled);
+  EXPECT_EQ(reader.unmodelled_by_name(), (NameCounts{{"glPolygonOffsetEXT", 1}}));
+}
+
+TEST(ApitraceMapping, OutputBuffersAreNotKept) {
+  TraceBuilder b;
+  b.call("glSelectBuffer", {I(64), Ptr(0x1234)});
+  b.call("glReadPixels", {I(0), I(0), I(4), I(4), E(0x1908), E(0x1401), Ptr(0x5678)});
+  const ReadResult r = read_built(b);
+  ASSERT_EQ(r.calls.size(), 2u);
+  EXPECT_EQ(r.calls[0], make_call(CallId::glSelectBuffer, {64}));
+  EXPECT_EQ(r.calls[1], make_call(CallId::glReadPixels, {0, 0, 4, 4, 0x1908, 0x1401}));
+}
+
+TEST(ApitraceMapping, ClientMemoryWithoutATypeArgumentTakesItsCallsType) {
+  TraceBuilder b;
+  const uint32_t names[2] = {3, 7};
+  b.call("glDeleteTextures", {I(2), Blob(names, sizeof names)});
+  b.call("glMap1f", {E(0x0D97), F(0), F(1), I(3), I(2), Arr({F(1), F(2), F(3), F(4), F(5), F(6)})});
+  const ReadResult r = read_built(b);
+  ASSERT_EQ(r.calls.size(), 4u);
+  EXPECT_EQ(r.calls[0], make_data(1, ElemType::U32, names, sizeof names));
+  const float points[6] = {1, 2, 3, 4, 5, 6};
+  EXPECT_EQ(r.calls[2], make_data(2, ElemType::F32, points, sizeof points));
+}
+
+TEST(ApitraceMapping, DrawingWithShadersIsRefusedNamingTheCall) {
+  TraceBuilder b;
+  V handle = I(3);
+  b.call("glCreateShader", {E(0x8B31)}, false, &handle);  // creating one changes nothing
+  b.call("glUseProgram", {I(0)});                         // nor does unbinding
+  b.call("glClear", {E(0x4000)});
+  b.call("glUseProgram", {I(5)});
+  b.call("glClear", {E(0x4000)});
+  ApitraceReader reader(write_temp(b.file_bytes()));
+  const ReadResult r = read_all(reader);
+  EXPECT_THAT(r.error, ::testing::HasSubstr("glUseProgram"));
+  EXPECT_THAT(r.error, ::testing::HasSubstr("draws with shaders"));
+  EXPECT_THAT(r.error, ::testing::HasSubstr("OpenGL 1.x fixed function only"));
+  // The calls before it are kept: the implicit window and the first glClear.
+  ASSERT_EQ(r.calls.size(), 2u);
+  EXPECT_EQ(r.calls[1].id, CallId::glClear);
+}
+
+TEST(ApitraceMapping, ATraceCutFromTheMiddleDrawsIntoTheDefaultWindowAndSaysSo) {
+  TraceBuilder b;
+  b.call("glLoadIdentity", {});
+  b.call("glClear", {E(0x4000)});  // no make-current, no viewport yet: held for the size
+  b.call("glViewport", {I(0), I(0), I(300), I(200)});
+  b.call("glXSwapBuffers", {Ptr(1), I(2)});
+  ApitraceReader reader(write_temp(b.file_bytes()));
+  const ReadResult r = read_all(reader);
+  ASSERT_EQ(r.error, "");
+  ASSERT_EQ(r.calls.size(), 5u);
+  EXPECT_EQ(r.calls[0].id, CallId::glLoadIdentity);
+  EXPECT_EQ(r.calls[1], make_call(CallId::window, {300, 200}));
+  EXPECT_EQ(r.calls[2].id, CallId::glClear);
+  EXPECT_EQ(r.calls[4].id, CallId::present);
+  const auto notes = reader.notes();
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_THAT(notes[0].what, ::testing::HasSubstr("no make-current"));
+  EXPECT_THAT(notes[0].where, ::testing::HasSubstr("offset"));
+}
+
+TEST(ApitraceMapping, ARecordingWithAMakeCurrentHasNoNote) {
+  TraceBuilder b;
+  V yes = I(1);
+  b.call("glXMakeCurrent", {Ptr(0x55), I(5), Ptr(0x77)}, false, &yes);
+  b.call("glViewport", {I(0), I(0), I(64), I(64)});
+  b.call("glClear", {E(0x4000)});
+  ApitraceReader reader(write_temp(b.file_bytes()));
+  read_all(reader);
+  EXPECT_TRUE(reader.notes().empty());
 }
 
 }  // namespace

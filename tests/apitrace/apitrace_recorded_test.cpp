@@ -131,11 +131,25 @@ TEST_P(Recorded, OpenTraceReadsItTheSame) {
 
 INSTANTIATE_TEST_SUITE_P(Traces, Recorded, ::testing::Values("gears", "demo", "bunny", "piglit_tri"));
 
-TEST(RecordedContent, PiglitDrawPixelsIsTheOnlyUnmodelledCall) {
+TEST(RecordedContent, PiglitCallsAreAllConverted) {
   ApitraceReader reader(recorded("piglit_tri.trace"));
-  read_all(reader);
+  const ReadResult r = read_all(reader);
   const nlohmann::json meta = load_json("piglit_tri");
-  EXPECT_EQ(reader.unmodelled_by_name(), (NameCounts{{"glDrawPixels", meta["calls"]["glDrawPixels"].get<uint64_t>()}}));
+  EXPECT_EQ(reader.unmodelled_by_name(), NameCounts{});
+  // glDrawPixels with its pixels as a data block; glReadPixels without its output buffer.
+  size_t draw_pixels = 0, read_pixels = 0;
+  for (const Call& c : r.calls) {
+    if (c.id == CallId::glDrawPixels) {
+      ++draw_pixels;
+      EXPECT_FALSE(c[4].ref.is_null());
+    }
+    if (c.id == CallId::glReadPixels) {
+      ++read_pixels;
+      EXPECT_EQ(c.argc, 6u);
+    }
+  }
+  EXPECT_EQ(draw_pixels, meta["calls"]["glDrawPixels"].get<uint64_t>());
+  EXPECT_EQ(read_pixels, meta["calls"]["glReadPixels"].get<uint64_t>());
 }
 
 TEST(RecordedContent, BunnyDrawsItsMeshFromClientArraysEveryFrame) {

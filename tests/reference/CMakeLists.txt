@@ -4,7 +4,7 @@
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 
 add_library(gfx_reference STATIC client_memory.cpp gl_dispatch.cpp list_graph.cpp reference_renderer.cpp
-            reference_arrays.cpp reference_lists.cpp replay_timing.cpp)
+            reference_arrays.cpp reference_lists.cpp reference_client_calls.cpp replay_timing.cpp)
 target_include_directories(gfx_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Only libOSMesa: it carries its own GL entry points, and mixing in libGL
 # (glvnd) would route calls to another dispatch.

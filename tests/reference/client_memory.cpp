@@ -186,21 +186,40 @@ size_t component_bytes(uint32_t type) {
 
 }  // namespace
 
-size_t tex_image_bytes(int width, int height, uint32_t format, uint32_t type) {
-  if (width <= 0 || height <= 0) return 0;
-  uint64_t row = 0;
+size_t unpacked_image_bytes(int width, int height, int depth, uint32_t format, uint32_t type,
+                            const PixelUnpack& u) {
+  if (width <= 0 || height <= 0 || depth <= 0 || u.row_length < 0 || u.skip_pixels < 0 || u.skip_rows < 0 ||
+      u.image_height < 0 || u.skip_images < 0 || (u.alignment != 1 && u.alignment != 2 && u.alignment != 4 &&
+                                                  u.alignment != 8))
+    return 0;
+  const uint64_t a = uint64_t(u.alignment);
+  const uint64_t pixels_per_row = u.row_length > 0 ? uint64_t(u.row_length) : uint64_t(width);
+  uint64_t stride = 0, first = 0, last_row = 0;
   if (type == GL_BITMAP) {
     if (format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX) return 0;
-    row = (uint64_t(width) + 7) / 8;
+    stride = ((pixels_per_row + 7) / 8 + a - 1) / a * a;
+    first = uint64_t(u.skip_pixels) / 8;
+    last_row = (uint64_t(u.skip_pixels) + uint64_t(width) + 7) / 8 - first;
   } else {
     const int comps = format_components(format);
     const size_t packed = packed_pixel_bytes(type);
-    const size_t per_pixel = packed ? packed : comps * component_bytes(type);
+    const uint64_t component = packed ? packed : component_bytes(type);
+    const uint64_t per_pixel = packed ? packed : uint64_t(comps) * component;
     if (comps == 0 || per_pixel == 0) return 0;
-    row = uint64_t(width) * per_pixel;
+    const uint64_t row = pixels_per_row * per_pixel;
+    stride = component >= a ? row : (row + a - 1) / a * a;
+    first = uint64_t(u.skip_pixels) * per_pixel;
+    last_row = uint64_t(width) * per_pixel;
   }
-  const uint64_t stride = (row + 3) / 4 * 4;  // GL_UNPACK_ALIGNMENT 4
-  return size_t(uint64_t(height - 1) * stride + row);
+  const uint64_t rows_per_image = u.image_height > 0 ? uint64_t(u.image_height) : uint64_t(height);
+  const uint64_t image = rows_per_image * stride;
+  const uint64_t total = uint64_t(u.skip_images) * image + uint64_t(u.skip_rows) * stride + first +
+                         uint64_t(depth - 1) * image + uint64_t(height - 1) * stride + last_row;
+  return size_t(total);
+}
+
+size_t tex_image_bytes(int width, int height, uint32_t format, uint32_t type) {
+  return unpacked_image_bytes(width, height, 1, format, type, PixelUnpack{});
 }
 
 }  // namespace gfx::ref

@@ -104,9 +104,19 @@ size_t call_lists_bytes(uint32_t type);
 // n > 0, call_lists_bytes(type) > 0.
 std::vector<uint32_t> decode_list_names(const Resolved& at, int64_t n, uint32_t type);
 
-// Bytes glTexImage2D reads for a width x height image of `format`/`type`
-// with GL's default unpack state (alignment 4, no row length or skips);
-// 0 when the reference does not know the combination.
+// GL's pixel unpack state (glPixelStore GL_UNPACK_*).
+struct PixelUnpack {
+  int alignment = 4, row_length = 0, skip_pixels = 0, skip_rows = 0, image_height = 0, skip_images = 0;
+};
+
+// Bytes GL reads for a width x height x depth image of `format`/`type`
+// under `unpack` (GL 1.5 section 3.6.4, the last row read only as far as
+// its last pixel); 0 when the reference does not know the combination or a
+// size is not positive.
+size_t unpacked_image_bytes(int width, int height, int depth, uint32_t format, uint32_t type,
+                            const PixelUnpack& unpack);
+
+// The same with GL's default unpack state (alignment 4, no row length or skips).
 size_t tex_image_bytes(int width, int height, uint32_t format, uint32_t type);
 
 }  // namespace gfx::ref

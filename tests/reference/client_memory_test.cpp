@@ -124,6 +124,24 @@ TEST(TexImage, BytesFollowUnpackAlignmentFour) {
   EXPECT_EQ(gfx::ref::tex_image_bytes(2, 2, GL_RGBA, GL_FLOAT), 64u);
   EXPECT_EQ(gfx::ref::tex_image_bytes(3, 3, GL_RGB, GL_UNSIGNED_SHORT_5_6_5), 8u + 8u + 6u);
   EXPECT_EQ(gfx::ref::tex_image_bytes(2, 2, 0x1234, GL_UNSIGNED_BYTE), 0u);
+  // Unpack state, by hand from GL 1.5 section 3.6.4.
+  gfx::ref::PixelUnpack u;
+  u.alignment = 1;
+  EXPECT_EQ(gfx::ref::unpacked_image_bytes(5, 2, 1, GL_RGB, GL_UNSIGNED_BYTE, u), 30u);
+  u.alignment = 8;
+  u.row_length = 7;  // rows of 21 bytes, padded to 24
+  u.skip_rows = 1;
+  u.skip_pixels = 2;  // 6 bytes into a row
+  EXPECT_EQ(gfx::ref::unpacked_image_bytes(5, 2, 1, GL_RGB, GL_UNSIGNED_BYTE, u), 24u + 6u + 24u + 15u);
+  gfx::ref::PixelUnpack b;  // a 32x32 bitmap (glPolygonStipple): 4 bytes a row
+  EXPECT_EQ(gfx::ref::unpacked_image_bytes(32, 32, 1, GL_COLOR_INDEX, GL_BITMAP, b), 128u);
+  b.skip_pixels = 3;  // 10 bits from bit 3: 2 bytes of the last row
+  EXPECT_EQ(gfx::ref::unpacked_image_bytes(10, 3, 1, GL_COLOR_INDEX, GL_BITMAP, b), 4u + 4u + 2u);
+  gfx::ref::PixelUnpack d;  // two 2x2 RGBA8 images, the second skipped into
+  d.skip_images = 1;
+  EXPECT_EQ(gfx::ref::unpacked_image_bytes(2, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, d), 16u + 16u + 16u);
+  d.alignment = 3;
+  EXPECT_EQ(gfx::ref::unpacked_image_bytes(2, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE, d), 0u);
   EXPECT_EQ(gfx::ref::call_lists_bytes(GL_3_BYTES), 3u);
   EXPECT_EQ(gfx::ref::call_lists_bytes(GL_DOUBLE), 0u);
 }

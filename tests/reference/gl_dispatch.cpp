@@ -1,6 +1,8 @@
 #include "gl_dispatch.h"
 
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <array>
 #include <cstddef>
@@ -36,6 +38,20 @@ constexpr CallId kRendererCalls[] = {
     CallId::glEnable,         CallId::glDisable,           CallId::glNewList,
     CallId::glEndList,        CallId::glListBase,          CallId::glGenLists,
     CallId::glDeleteLists,
+    // Client memory (data blocks) or output buffers: the renderer's own
+    // handlers size and check them.
+    CallId::glBitmap,         CallId::glDrawPixels,        CallId::glReadPixels,
+    CallId::glPixelMapfv,     CallId::glPixelMapuiv,       CallId::glPixelMapusv,
+    CallId::glPolygonStipple, CallId::glMap1f,             CallId::glMap1d,
+    CallId::glMap2f,          CallId::glMap2d,             CallId::glSelectBuffer,
+    CallId::glFeedbackBuffer, CallId::glSecondaryColorPointer, CallId::glFogCoordPointer,
+    CallId::glEdgeFlagPointer, CallId::glMultiDrawArrays,  CallId::glBufferData,
+    CallId::glBufferSubData,  CallId::glDeleteBuffers,     CallId::glDeleteQueries,
+    CallId::glDeleteTextures, CallId::glPrioritizeTextures, CallId::glTexImage1D,
+    CallId::glTexImage3D,     CallId::glTexSubImage1D,     CallId::glTexSubImage2D,
+    CallId::glTexSubImage3D,  CallId::glCompressedTexImage1D, CallId::glCompressedTexImage2D,
+    CallId::glCompressedTexImage3D, CallId::glCompressedTexSubImage1D, CallId::glCompressedTexSubImage2D,
+    CallId::glCompressedTexSubImage3D,
 };
 
 constexpr bool is_renderer_call(CallId id) {

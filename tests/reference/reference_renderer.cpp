@@ -125,6 +125,19 @@ void ReferenceRenderer::run_renderer_call(const Call& c) {
     case CallId::glNewList: new_list(c); return;
     case CallId::glEndList: end_list(); return;
     case CallId::glTexImage2D: tex_image_2d(c); return;
+    case CallId::glBitmap: case CallId::glDrawPixels: case CallId::glReadPixels: case CallId::glPixelMapfv:
+    case CallId::glPixelMapuiv: case CallId::glPixelMapusv: case CallId::glPolygonStipple: case CallId::glMap1f:
+    case CallId::glMap1d: case CallId::glMap2f: case CallId::glMap2d: case CallId::glSelectBuffer:
+    case CallId::glFeedbackBuffer: case CallId::glSecondaryColorPointer: case CallId::glFogCoordPointer:
+    case CallId::glEdgeFlagPointer: case CallId::glMultiDrawArrays: case CallId::glBufferData:
+    case CallId::glBufferSubData: case CallId::glDeleteBuffers: case CallId::glDeleteQueries:
+    case CallId::glDeleteTextures: case CallId::glPrioritizeTextures: case CallId::glTexImage1D:
+    case CallId::glTexImage3D: case CallId::glTexSubImage1D: case CallId::glTexSubImage2D:
+    case CallId::glTexSubImage3D: case CallId::glCompressedTexImage1D: case CallId::glCompressedTexImage2D:
+    case CallId::glCompressedTexImage3D: case CallId::glCompressedTexSubImage1D:
+    case CallId::glCompressedTexSubImage2D: case CallId::glCompressedTexSubImage3D:
+      client_memory_call(c);
+      return;
     default:
       throw ReplayError(fmt::format("{}: the reference has no handler for this call",
                                     trace::call_info(c.id).name));
@@ -137,7 +150,7 @@ void ReferenceRenderer::tex_image_2d(const Call& c) {
   const GLenum format = as_enum(c, 6), type = as_enum(c, 7);
   const Resolved at = blocks_.resolve(c.args[8].ref);
   if (at.ptr && w > 0 && h > 0) {
-    const size_t need = tex_image_bytes(w, h, format, type);
+    const size_t need = image_bytes(c, 8, w, h, 1, format, type);
     if (need == 0)
       throw ReplayError(fmt::format("glTexImage2D: format 0x{:X} with type 0x{:X} is not a combination the "
                                     "reference can size", format, type));

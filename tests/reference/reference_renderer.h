@@ -103,6 +103,11 @@ class ReferenceRenderer {
   void new_list(const trace::Call& c);
   void end_list();
   void tex_image_2d(const trace::Call& c);
+  // Pixel rectangles, maps, texture images, name lists, output buffers
+  // (reference_client_calls.cpp).
+  void client_memory_call(const trace::Call& c);
+  const void* client_bytes(const trace::Call& c, size_t k, uint64_t need) const;
+  uint64_t image_bytes(const trace::Call& c, size_t ref, int w, int h, int d, uint32_t format, uint32_t type) const;
   [[noreturn]] void fail(const trace::Call& c, const std::string& what) const;
 
   TraceSource source_;
@@ -127,6 +132,10 @@ class ReferenceRenderer {
   bool list_calls_missing_ = false;
   bool list_had_begin_ = false;
   std::string gl_renderer_;
+  // Output buffers GL writes into: glReadPixels, glSelectBuffer, glFeedbackBuffer.
+  std::vector<uint8_t> read_back_;
+  std::vector<uint32_t> select_buffer_;
+  std::vector<float> feedback_buffer_;
 };
 
 }  // namespace gfx::ref

@@ -310,7 +310,9 @@ namespace {
 TEST(ReferenceRenderer, EveryCallOfTheFormatIsDispatched) {
   ReferenceRenderer r;
   r.execute(window(8, 8));
-  const uint32_t list_pnames[] = {GL_AMBIENT, GL_LIGHT_MODEL_AMBIENT, GL_TEXTURE_ENV_COLOR, GL_FOG_COLOR};
+  const uint32_t list_pnames[] = {GL_AMBIENT,         GL_LIGHT_MODEL_AMBIENT, GL_TEXTURE_ENV_COLOR,
+                                  GL_FOG_COLOR,       GL_TEXTURE_BORDER_COLOR, GL_OBJECT_PLANE,
+                                  0x8129 /* GL_POINT_DISTANCE_ATTENUATION */};
   for (size_t k = 0; k < gfx::trace::kCallCount; ++k) {
     const auto id = static_cast<CallId>(k);
     if (id == CallId::window || id == CallId::present || id == CallId::data || id == CallId::unmodelled) continue;

@@ -1,6 +1,8 @@
 #include "apitrace_gl.h"
 
+#include <algorithm>
 #include <array>
+#include <optional>
 #include <cmath>
 #include <cstring>
 
@@ -38,7 +40,71 @@ constexpr std::string_view kDropPrefixes[] = {
     "wglShareLists", "CGLChoose", "CGLCreate", "CGLDestroy", "CGLDescribe", "CGLGet", "CGLQuery",
     "CGLRelease", "CGLRetain",
 };
-constexpr std::string_view kDropExact[] = {"glReadPixels", "glReadBuffer"};
+// Calls that make drawing use shaders (GL 2.0 and later, or the ARB
+// program extensions): a program that makes one cannot be replayed by a
+// fixed-function model. Creating and compiling a shader changes nothing
+// (programs probe for support that way and fall back), so only binding one
+// for drawing, or feeding generic vertex attributes, counts.
+constexpr std::string_view kShaderUse[] = {
+    "glUseProgram", "glUseProgramObjectARB", "glBindProgramARB", "glBindProgramNV",
+    "glVertexAttribPointer", "glVertexAttribPointerARB", "glEnableVertexAttribArray",
+    "glEnableVertexAttribArrayARB", "glUseProgramStages", "glBindProgramPipeline",
+};
+// Shader set-up that cannot change the image by itself.
+constexpr std::string_view kShaderSetupPrefixes[] = {
+    "glCreateShader", "glShaderSource", "glCompileShader", "glCreateProgram", "glAttachShader",
+    "glAttachObjectARB", "glLinkProgram", "glDetachShader", "glDeleteShader", "glDeleteProgram",
+    "glDeleteObjectARB", "glBindAttribLocation", "glValidateProgram", "glProgramString", "glProgramParameter",
+    "glProgramEnvParameter", "glProgramLocalParameter", "glDeletePrograms", "glUniform",
+};
+
+// Calls of calls.def whose last recorded argument is an output buffer the
+// call writes (apitrace records its address): the trace keeps no argument.
+constexpr CallId kOutputPointer[] = {CallId::glReadPixels, CallId::glSelectBuffer, CallId::glFeedbackBuffer};
+
+// Element types of client memory that no GL type argument names.
+struct RefType {
+  CallId id;
+  uint8_t arg;  // index of the pointer in the call's arguments
+  ElemType type;
+};
+constexpr RefType kRefTypes[] = {
+    {CallId::glDeleteTextures, 1, ElemType::U32}, {CallId::glDeleteBuffers, 1, ElemType::U32},
+    {CallId::glDeleteQueries, 1, ElemType::U32},  {CallId::glPrioritizeTextures, 1, ElemType::U32},
+    {CallId::glPrioritizeTextures, 2, ElemType::F32}, {CallId::glMap1f, 5, ElemType::F32},
+    {CallId::glMap1d, 5, ElemType::F64},          {CallId::glMap2f, 9, ElemType::F32},
+    {CallId::glMap2d, 9, ElemType::F64},          {CallId::glPixelMapfv, 2, ElemType::F32},
+    {CallId::glPixelMapuiv, 2, ElemType::U32},    {CallId::glPixelMapusv, 2, ElemType::U16},
+    {CallId::glMultiDrawArrays, 1, ElemType::I32}, {CallId::glMultiDrawArrays, 2, ElemType::I32},
+};
+
+// Extension names promoted to core with the same meaning are read as the
+// core call (glActiveTextureARB is glActiveTexture). glPolygonOffsetEXT is not
+// among them: its bias is scaled differently.
+constexpr std::string_view kSuffixes[] = {"ARB", "EXT", "MESA", "SGIS"};
+struct Alias {
+  std::string_view name;
+  CallId id;
+};
+// A double list read as floats: GL stores texture-generation planes as floats.
+constexpr Alias kAliases[] = {{"glTexGendv", CallId::glTexGenfv}};
+
+std::optional<CallId> gl_call_of(std::string_view name) {
+  if (auto id = call_from_name(name)) return id;
+  for (const Alias& a : kAliases)
+    if (a.name == name) return a.id;
+  if (name == "glPolygonOffsetEXT") return std::nullopt;
+  for (std::string_view suffix : kSuffixes)
+    if (name.size() > suffix.size() && name.substr(name.size() - suffix.size()) == suffix)
+      return call_from_name(name.substr(0, name.size() - suffix.size()));
+  return std::nullopt;
+}
+
+ElemType ref_type(CallId id, size_t arg, ElemType fallback) {
+  for (const RefType& r : kRefTypes)
+    if (r.id == id && r.arg == arg) return r.type;
+  return fallback;
+}
 
 // GL data-type enums -> element type of a data block.
 std::optional<ElemType> elem_of_gl_type(uint64_t gl_type) {
@@ -139,11 +205,15 @@ void encode(ElemType t, const Value& v, std::vector<uint8_t>& out) {
 GlRule classify_gl_name(std::string_view name) {
   GlRule r;
   if (starts_with(name, "gl") && !starts_with(name, "glX")) {
-    if (auto id = call_from_name(name)) {
+    if (auto id = gl_call_of(name)) {
       r.cls = GlClass::Modelled;
       r.id = *id;
       return r;
     }
+    for (auto s : kShaderUse)
+      if (s == name) { r.cls = GlClass::Shaders; return r; }
+    for (auto p : kShaderSetupPrefixes)
+      if (starts_with(name, p)) { r.cls = GlClass::Dropped; return r; }
   }
   for (const auto& m : kMakeCurrent)
     if (m.name == name) {
@@ -156,8 +226,6 @@ GlRule classify_gl_name(std::string_view name) {
     if (s == name) { r.cls = GlClass::Swap; return r; }
   for (auto p : kDropPrefixes)
     if (starts_with(name, p)) { r.cls = GlClass::Dropped; return r; }
-  for (auto e : kDropExact)
-    if (e == name) { r.cls = GlClass::Dropped; return r; }
   return r;
 }
 
@@ -195,9 +263,7 @@ uint32_t GlMapper::slot_id(CallId id, size_t arg) {
   return slots_.try_emplace(key, static_cast<uint32_t>(slots_.size() + 1)).first->second;
 }
 
-void GlMapper::observe_unmodelled(const RawCall& raw) {
-  const std::string_view name = raw.sig->name;
-  if (name != "glClientActiveTexture" && name != "glClientActiveTextureARB") return;
+void GlMapper::observe_texture_unit(const RawCall& raw) {
   const Value* unit = raw.arg(0);
   constexpr int64_t kTexture0 = 0x84C0, kMaxUnits = 32;  // GL_TEXTURE0
   if (unit && is_number(*unit) && to_int(*unit) >= kTexture0 && to_int(*unit) < kTexture0 + kMaxUnits)
@@ -207,13 +273,21 @@ void GlMapper::observe_unmodelled(const RawCall& raw) {
 Outcome GlMapper::convert(const RawCall& raw, std::vector<Call>& out) {
   const GlRule& r = rule(raw);
   switch (r.cls) {
-    case GlClass::Modelled: return convert_modelled(raw, r.id, out);
+    case GlClass::Modelled:
+      if (r.id == CallId::glClientActiveTexture) observe_texture_unit(raw);
+      return convert_modelled(raw, r.id, out);
     case GlClass::MakeCurrent: return Outcome::MakeCurrent;
     case GlClass::Swap: return Outcome::Swap;
     case GlClass::Dropped: return Outcome::Dropped;
+    case GlClass::Shaders: {
+      // glUseProgram(0) and glBindProgramARB(target, 0) go back to fixed function.
+      const bool binds = raw.sig->name.find("Attrib") == std::string_view::npos;
+      const Value* program = binds && !raw.args.empty() ? raw.arg(raw.args.size() - 1) : nullptr;
+      if (program && is_number(*program) && to_int(*program) == 0) return Outcome::Dropped;
+      return Outcome::NeedsShaders;
+    }
     case GlClass::Unmodelled: break;
   }
-  observe_unmodelled(raw);
   return Outcome::NotInTable;
 }
 
@@ -262,7 +336,7 @@ Outcome GlMapper::convert_modelled(const RawCall& raw, CallId id, std::vector<Ca
       const Value* v = raw.arg(next_arg++);
       if (!v) return reject(Outcome::ArgumentShape);
       // The element type: the nearest GL data type named before the pointer.
-      ElemType elem = ElemType::U8;
+      ElemType elem = ref_type(id, call.argc, ElemType::U8);
       for (size_t k = call.argc; k-- > 0;)
         if (call.args[k].kind == ArgKind::Enum) {
           if (auto t = elem_of_gl_type(call.args[k].u)) { elem = *t; break; }
@@ -303,8 +377,12 @@ Outcome GlMapper::convert_modelled(const RawCall& raw, CallId id, std::vector<Ca
     }
     if (!push_scalars(kind, n)) return reject(Outcome::ArgumentShape);
   }
-  // Every recorded value must have been used (absent trailing arguments too).
+  // Every recorded value must have been used (absent trailing arguments too),
+  // but an output buffer's address.
   if (leaf != leaves_.size()) return reject(Outcome::ArgumentShape);
+  if (std::find(std::begin(kOutputPointer), std::end(kOutputPointer), id) != std::end(kOutputPointer) &&
+      next_arg + 1 == raw.args.size())
+    ++next_arg;
   for (; next_arg < raw.args.size(); ++next_arg)
     if (raw.arg(next_arg)) return reject(Outcome::ArgumentShape);
   out.push_back(std::move(call));

@@ -30,6 +30,7 @@ enum class GlClass : uint8_t {
   MakeCurrent,  // glXMakeCurrent, eglMakeCurrent, ...
   Swap,         // glXSwapBuffers, eglSwapBuffers, ...
   Dropped,      // cannot change the image: queries, context/visual set-up
+  Shaders,      // draws with shaders (GL 2.0 and later): the trace is refused
   Unmodelled,   // would or might change the image; not in calls.def
 };
 
@@ -50,6 +51,7 @@ enum class Outcome : uint8_t {
   UnresolvedPointer,  // unmodelled: client memory recorded only as an address
   MakeCurrent,
   Swap,
+  NeedsShaders,       // a call that makes drawing use shaders
 };
 
 class GlMapper {
@@ -61,7 +63,7 @@ class GlMapper {
   // MakeCurrent: whether a context is bound, and the drawable's handle.
   bool binds_context(const RawCall& raw);
   // Watches glClientActiveTexture, which picks glTexCoordPointer's slot.
-  void observe_unmodelled(const RawCall& raw);
+  void observe_texture_unit(const RawCall& raw);
   uint64_t drawable_of(const RawCall& raw);
 
   uint64_t data_blocks() const { return data_blocks_; }

@@ -1,5 +1,7 @@
 #include "apitrace_reader.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdint>
 
@@ -104,6 +106,7 @@ void ApitraceReader::handle(const RawCall& raw) {
   if (raw.fake) ++fake_calls_;
   if (raw.incomplete) ++incomplete_calls_;
 
+  if (!seen_make_current_ && needs_drawable(raw)) begin_implicit_drawable(raw);
   std::vector<Call>& dst = sink();
   const size_t mark = dst.size();
   const Outcome outcome = mapper_->convert(raw, dst);
@@ -129,6 +132,14 @@ void ApitraceReader::handle(const RawCall& raw) {
         ++counts.dropped;
         ++dropped_calls_;
       }
+      return;
+    case Outcome::NeedsShaders:
+      if (awaiting_size_) resolve_window();
+      error_ = TraceError(fmt::format(
+          "{}: offset {}: error: {} (call {} of the trace) draws with shaders (OpenGL 2.0 or the ARB program "
+          "extensions); gfxsim models OpenGL 1.x fixed function only (offset in the uncompressed stream)",
+          path_, raw.offset, raw.sig->name, apitrace_calls_ - 1));
+      finished_ = true;
       return;
     case Outcome::Swap: {
       if (awaiting_size_) resolve_window();
@@ -160,7 +171,47 @@ void ApitraceReader::after_emit() {
   if (hold_.size() >= kMaxHeldCalls || hold_bytes_ >= kMaxHeldBytes) resolve_window();
 }
 
+// Calls that draw, clear, size or show the drawable: the first of them
+// before any make-current begins the implicit one.
+bool ApitraceReader::needs_drawable(const RawCall& raw) {
+  const apitrace::GlRule& r = mapper_->rule(raw);
+  if (r.cls == apitrace::GlClass::Swap) return true;
+  if (r.cls != apitrace::GlClass::Modelled) return false;
+  switch (r.id) {
+    case CallId::glViewport: case CallId::glClear: case CallId::glBegin: case CallId::glDrawArrays:
+    case CallId::glDrawElements: case CallId::glDrawRangeElements: case CallId::glMultiDrawArrays:
+    case CallId::glCallList: case CallId::glCallLists: case CallId::glBitmap: case CallId::glDrawPixels:
+    case CallId::glCopyPixels: case CallId::glAccum: case CallId::glEvalMesh1: case CallId::glEvalMesh2:
+    case CallId::glRectf: case CallId::glRecti: case CallId::glRectd: case CallId::glRects:
+    case CallId::glRectfv: case CallId::glRectiv: case CallId::glRectdv: case CallId::glRectsv:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// A trace cut from the middle of a program (apitrace trim --frames) has no
+// make-current before its first GL call. glretrace then draws into its
+// default drawable, grown by glViewport as always; so does this reader, and
+// says so once.
+void ApitraceReader::begin_implicit_drawable(const RawCall& raw) {
+  seen_make_current_ = true;
+  current_drawable_ = kImplicitDrawable;
+  drawables_[kImplicitDrawable] = Size{kDefaultDrawable, kDefaultDrawable};
+  awaiting_size_ = true;
+  implicit_at_ = raw.offset;
+}
+
+std::vector<TraceReader::Note> ApitraceReader::notes() const {
+  if (!implicit_at_) return {};
+  return {{fmt::format("{}: offset {}", path_, *implicit_at_),
+           fmt::format("no make-current before the first GL call (a trace cut from the middle of a program?): "
+                       "drawing into a default window as glretrace does, {}x{} grown to every glViewport",
+                       kDefaultDrawable, kDefaultDrawable)}};
+}
+
 void ApitraceReader::on_make_current(const RawCall& raw) {
+  seen_make_current_ = true;
   if (awaiting_size_) resolve_window();
   const uint64_t drawable = mapper_->drawable_of(raw);
   current_drawable_ = drawable;

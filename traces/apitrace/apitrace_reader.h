@@ -25,8 +25,10 @@
 //   glViewport that grows the drawable emits a new `window` before it.
 //   Sides stop at 16384, gfxsim's largest window (and llvmpipe's largest
 //   viewport).
-//   Calls before the first make-current get no `window` (apitrace trims
-//   keep the make-current, so real recordings have one).
+//   A trace that draws, clears, sets a viewport or swaps before any
+//   make-current (cut from the middle of a program with `apitrace trim
+//   --frames`) gets an implicit drawable there, sized and grown the same
+//   way, and notes() says so.
 // - glXSwapBuffers / eglSwapBuffers (and wgl/CGL): `present`.
 // - Calls that cannot change the image (glGet*, glIs*, glGen* name
 //   allocation, glReadPixels, debug markers, visual/context/surface set-up and
@@ -104,6 +106,7 @@ class ApitraceReader : public TraceReader {
   uint64_t incomplete_calls() const { return incomplete_calls_; }
   uint64_t data_blocks() const;
   uint64_t data_bytes() const;
+  std::vector<Note> notes() const override;
 
  private:
   struct PerName {
@@ -120,6 +123,8 @@ class ApitraceReader : public TraceReader {
   void emit(Call&& call);
   void after_emit();
   void on_make_current(const apitrace::RawCall& raw);
+  void begin_implicit_drawable(const apitrace::RawCall& raw);
+  bool needs_drawable(const apitrace::RawCall& raw);
   void on_viewport(std::vector<Call>& dst, size_t at);
   void resolve_window();
   void emit_window(Size s);
@@ -141,6 +146,9 @@ class ApitraceReader : public TraceReader {
   std::optional<uint64_t> current_drawable_;
   std::optional<Size> window_;  // last `window` emitted
   bool awaiting_size_ = false;
+  bool seen_make_current_ = false;
+  std::optional<uint64_t> implicit_at_;  // offset of the first call, when no make-current came first
+  static constexpr uint64_t kImplicitDrawable = UINT64_MAX;
   uint64_t hold_bytes_ = 0;
   size_t hold_counted_ = 0;  // hold_[0, hold_counted_) are in hold_bytes_
 
