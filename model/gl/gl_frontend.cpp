@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "clip/clip_core.h"
+#include "gl_call_groups.h"
 #include "gl_frontend_internal.h"
 
 namespace gfx {
@@ -17,6 +18,26 @@ using trace::Call;
 using trace::CallId;
 
 namespace {
+
+// Calls GL allows between glBegin and glEnd (GL 1.5 section 2.6.3), besides
+// the vertex attribute calls, plus the trace's own records.
+bool allowed_in_begin(CallId id) {
+  switch (id) {
+    case CallId::glEnd: case CallId::glMaterialf: case CallId::glMateriali: case CallId::glMaterialfv:
+    case CallId::glMaterialiv: case CallId::glArrayElement: case CallId::glCallList: case CallId::glCallLists:
+    case CallId::glEdgeFlag: case CallId::glEdgeFlagv: case CallId::glEvalCoord1f: case CallId::glEvalCoord1fv:
+    case CallId::glEvalCoord1d: case CallId::glEvalCoord1dv: case CallId::glEvalCoord2f:
+    case CallId::glEvalCoord2fv: case CallId::glEvalCoord2d: case CallId::glEvalCoord2dv:
+    case CallId::glEvalPoint1: case CallId::glEvalPoint2: case CallId::data: case CallId::unmodelled:
+    case CallId::glFlush:
+      return true;
+    default: {
+      const std::string_view n = trace::call_info(id).name;
+      return n.starts_with("glSecondaryColor3") || (n.starts_with("glFogCoord") && !n.starts_with("glFogCoordPointer")) ||
+             n.starts_with("glMultiTexCoord") || (n.starts_with("glIndex") && n != "glIndexMask");
+    }
+  }
+}
 
 std::array<CallShape, trace::kCallCount> make_shapes() {
   std::array<CallShape, trace::kCallCount> shapes{};
@@ -137,14 +158,17 @@ void GlFrontEnd::dispatch(const Call& c) {
     if (shape.cls == CallClass::Rect) return rect(c);
     return vertex_attribute(c, trace::call_info(c.id).name);
   }
-  // Calls not allowed between glBegin and glEnd (GL 1.5 section 2.6.3).
-  const bool allowed_in_begin = c.id == CallId::glEnd || c.id == CallId::glMaterialf ||
-                                c.id == CallId::glMateriali || c.id == CallId::glMaterialfv ||
-                                c.id == CallId::glMaterialiv || c.id == CallId::glArrayElement ||
-                                c.id == CallId::glCallList || c.id == CallId::glCallLists ||
-                                c.id == CallId::data || c.id == CallId::unmodelled ||
-                                c.id == CallId::glFlush;
-  if (in_begin_ && !allowed_in_begin) return gl_error(c, "GL_INVALID_OPERATION", "inside glBegin/glEnd");
+  if (in_begin_ && !allowed_in_begin(c.id)) return gl_error(c, "GL_INVALID_OPERATION", "inside glBegin/glEnd");
+  switch (call_group(c.id)) {
+    case CallGroup::Core: break;
+    case CallGroup::FragmentState: return fragment_state_call(c);
+    case CallGroup::RasterState: return raster_state_call(c);
+    case CallGroup::Pixels: return pixel_call(c);
+    case CallGroup::Eval: return eval_call(c);
+    case CallGroup::VertexData: return vertex_data_call(c);
+    case CallGroup::Texture: return texture_call(c);
+    case CallGroup::NoEffect: return;
+  }
   switch (c.id) {
     case CallId::window: return window(c);
     case CallId::present: return present(c);
@@ -197,10 +221,6 @@ void GlFrontEnd::dispatch(const Call& c) {
     case CallId::glRotatef: case CallId::glRotated: case CallId::glScalef: case CallId::glScaled:
     case CallId::glFrustum: case CallId::glOrtho:
       return matrix_call(c);
-    case CallId::glBindTexture: case CallId::glTexImage2D: case CallId::glTexParameteri:
-    case CallId::glTexParameterf: case CallId::glTexEnvi: case CallId::glTexEnvf:
-    case CallId::glTexEnvfv: case CallId::glFogf: case CallId::glFogi: case CallId::glFogfv:
-      return unmodelled(c, std::string(trace::call_info(c.id).name));
     default:
       return state_call(c);
   }

@@ -98,6 +98,20 @@ class GlFrontEnd {
   void pop_attrib(const trace::Call& c);
 
   // Sends a draw of `vertices` (immediate or captured by a display list).
+  // Feature groups, one file each (gl_call_groups.cpp says which call goes
+  // where). The *_enable functions take the glEnable/glDisable
+  // capabilities of their group and return false for any other.
+  void fragment_state_call(const trace::Call& c);  // gl_fragment_state.cpp
+  bool fragment_state_enable(const trace::Call& c, GLenum cap, bool on);
+  void raster_state_call(const trace::Call& c);    // gl_raster_state.cpp
+  bool raster_state_enable(const trace::Call& c, GLenum cap, bool on);
+  void pixel_call(const trace::Call& c);           // gl_pixels.cpp
+  void eval_call(const trace::Call& c);            // gl_eval.cpp
+  bool eval_enable(const trace::Call& c, GLenum cap, bool on);
+  void vertex_data_call(const trace::Call& c);     // gl_buffers.cpp
+  void texture_call(const trace::Call& c);         // gl_texture.cpp
+  bool texture_enable(const trace::Call& c, GLenum cap, bool on);
+
   void draw_vertices(const trace::Call& c, GLenum mode, const std::vector<InputVertex>& vertices);
   void submit(const trace::Call& c, DrawCommand& d);
   void require_window(const trace::Call& c) const;

@@ -47,7 +47,8 @@ bool valid_pointer(int slot, int size, GLenum type) {
 void GlFrontEnd::client_state(const Call& c, GLenum array, bool on) {
   const int slot = slot_of_client_state(array);
   if (slot < 0) {
-    if (array == GL_INDEX_ARRAY || array == GL_EDGE_FLAG_ARRAY) {
+    if (array == GL_INDEX_ARRAY) return;  // colour indices: no effect on an RGBA visual
+    if (array == GL_EDGE_FLAG_ARRAY || array == GL_FOG_COORD_ARRAY || array == GL_SECONDARY_COLOR_ARRAY) {
       if (on) unmodelled(c, fmt::format("glEnableClientState({})", enum_text(array)));
       return;
     }

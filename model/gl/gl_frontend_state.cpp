@@ -48,9 +48,6 @@ void GlFrontEnd::enable(const Call& c, GLenum cap, bool on) {
       case GL_NORMALIZE: s.transform.normalize = on; break;
       case GL_RESCALE_NORMAL: s.transform.rescale_normal = on; break;
       case GL_SCISSOR_TEST: s.raster.scissor_enabled = on; break;
-      case GL_ALPHA_TEST: s.blend.alpha_test_enabled = on;
-        if (on) unmodelled(c, "glEnable(GL_ALPHA_TEST)");
-        break;
       case GL_COLOR_MATERIAL:
         s.lighting.color_material = on;
         if (on) track_color_material();
@@ -58,17 +55,14 @@ void GlFrontEnd::enable(const Call& c, GLenum cap, bool on) {
       case GL_DITHER:  // llvmpipe does not dither RGBA8; neither do we
       case GL_MULTISAMPLE:
         return;
-      case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_FOG: case GL_STENCIL_TEST:
-      case GL_LINE_STIPPLE: case GL_POLYGON_STIPPLE: case GL_POINT_SMOOTH: case GL_LINE_SMOOTH:
-      case GL_POLYGON_SMOOTH: case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_OFFSET_LINE:
-      case GL_POLYGON_OFFSET_POINT: case GL_COLOR_LOGIC_OP: case GL_INDEX_LOGIC_OP:
-      case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T: case GL_TEXTURE_GEN_R: case GL_TEXTURE_GEN_Q:
-      case GL_AUTO_NORMAL: case GL_MAP1_VERTEX_3: case GL_MAP1_VERTEX_4: case GL_MAP2_VERTEX_3:
-      case GL_MAP2_VERTEX_4: case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:
-      case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
-        if (on) unmodelled(c, fmt::format("glEnable({})", enum_text(cap)));
+      // No effect without multisampling, which glretrace's and OSMesa's
+      // visuals do not have.
+      case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
         return;
       default:
+        if (fragment_state_enable(c, cap, on) || raster_state_enable(c, cap, on) || eval_enable(c, cap, on) ||
+            texture_enable(c, cap, on))
+          return;
         return gl_error(c, "GL_INVALID_ENUM", enum_text(cap));
     }
   }
@@ -132,7 +126,6 @@ void GlFrontEnd::state_call(const Call& c) {
       if (face != GL_FRONT) s.raster.polygon_mode_back = mode;
       break;
     }
-    case CallId::glPolygonOffset: return;  // takes effect only with GL_POLYGON_OFFSET_* enabled
     case CallId::glBlendFunc:
       if (!is_blend_factor(e(0), true) || !is_blend_factor(e(1), false))
         return gl_error(c, "GL_INVALID_ENUM");
